@@ -1,0 +1,17 @@
+include(GoogleTest)
+
+# Adds a GoogleTest executable NAME from SOURCES linked to LIBS, registered with ctest.
+function(mtsflow_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main mtsflow_options)
+  target_compile_definitions(${name} PRIVATE
+                             MTSFLOW_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp_${name}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(mesh)
+add_subdirectory(io_vtk)
+add_subdirectory(io_hdf5)
+add_subdirectory(io_case)
+add_subdirectory(io_gmsh)
