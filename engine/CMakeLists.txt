@@ -1,5 +1,13 @@
 add_library(mtsflow_engine
+  mesh/box_mesh.cpp
+  mesh/cell_dual.cpp
+  mesh/colouring.cpp
+  mesh/edges.cpp
+  mesh/median_dual.cpp
   mesh/mesh.cpp
+  mesh/quality.cpp
+  mesh/renumber.cpp
+  mesh/topology.cpp
 )
 target_include_directories(mtsflow_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtsflow_engine PUBLIC TBB::tbb PRIVATE mtsflow_options)

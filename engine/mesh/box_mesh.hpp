@@ -14,7 +14,7 @@ enum class BoxPattern {
   pyramid,  ///< 6 pyramids per block about an added centre vertex
   prism,    ///< 2 prisms per block, split along the same diagonal in every z-column
   hex,      ///< 1 hexahedron per block
-  mixed     ///< columns of hexes, prisms and pyramid blocks whose interior quads are split into tets
+  mixed  ///< columns of hexes, prisms and pyramid blocks whose interior quads are split into tets
 };
 
 struct BoxSpec {

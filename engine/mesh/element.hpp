@@ -35,23 +35,16 @@ inline constexpr LocalFace tet_faces[] = {
     {3, {0, 2, 1, 0}}, {3, {0, 1, 3, 0}}, {3, {0, 3, 2, 0}}, {3, {1, 2, 3, 0}}};
 inline constexpr LocalEdge pyramid_edges[] = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
                                               {0, 4}, {1, 4}, {2, 4}, {3, 4}};
-inline constexpr LocalFace pyramid_faces[] = {{4, {0, 3, 2, 1}},
-                                              {3, {0, 1, 4, 0}},
-                                              {3, {1, 2, 4, 0}},
-                                              {3, {2, 3, 4, 0}},
-                                              {3, {3, 0, 4, 0}}};
+inline constexpr LocalFace pyramid_faces[] = {
+    {4, {0, 3, 2, 1}}, {3, {0, 1, 4, 0}}, {3, {1, 2, 4, 0}}, {3, {2, 3, 4, 0}}, {3, {3, 0, 4, 0}}};
 inline constexpr LocalEdge prism_edges[] = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
                                             {5, 3}, {0, 3}, {1, 4}, {2, 5}};
-inline constexpr LocalFace prism_faces[] = {{3, {0, 2, 1, 0}},
-                                            {3, {3, 4, 5, 0}},
-                                            {4, {0, 1, 4, 3}},
-                                            {4, {1, 2, 5, 4}},
-                                            {4, {0, 3, 5, 2}}};
+inline constexpr LocalFace prism_faces[] = {
+    {3, {0, 2, 1, 0}}, {3, {3, 4, 5, 0}}, {4, {0, 1, 4, 3}}, {4, {1, 2, 5, 4}}, {4, {0, 3, 5, 2}}};
 inline constexpr LocalEdge hex_edges[] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                           {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-inline constexpr LocalFace hex_faces[] = {{4, {0, 3, 2, 1}}, {4, {4, 5, 6, 7}},
-                                          {4, {0, 1, 5, 4}}, {4, {1, 2, 6, 5}},
-                                          {4, {2, 3, 7, 6}}, {4, {3, 0, 4, 7}}};
+inline constexpr LocalFace hex_faces[] = {{4, {0, 3, 2, 1}}, {4, {4, 5, 6, 7}}, {4, {0, 1, 5, 4}},
+                                          {4, {1, 2, 6, 5}}, {4, {2, 3, 7, 6}}, {4, {3, 0, 4, 7}}};
 inline constexpr CellTopology topologies[cell_type_count] = {
     {"tetrahedron", 4, tet_edges, tet_faces},
     {"pyramid", 5, pyramid_edges, pyramid_faces},

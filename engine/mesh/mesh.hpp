@@ -52,7 +52,8 @@ class Mesh {
   /// Marker id of that name, or -1.
   Index find_marker(std::string_view name) const;
 
-  // --- wholesale edits used by renumbering and orientation ----------------------------------------
+  // --- wholesale edits used by renumbering and orientation
+  // ----------------------------------------
   /// Renumbers points: new_of_old[i] is the new index of old point i.
   void permute_points(std::span<const Index> new_of_old);
   /// Reorders cells: order[k] is the old index of the cell placed at position k.

@@ -1,1 +1,4 @@
-# tests for engine/mesh
+mtsflow_add_test(test_mesh
+  SOURCES test_cell_dual.cpp test_median_dual.cpp test_renumber_colouring.cpp test_quality.cpp
+          test_topology.cpp
+  LIBS mtsflow_engine)

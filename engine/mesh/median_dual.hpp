@@ -1,0 +1,35 @@
+#pragma once
+// Vertex-centred median-dual metrics of a hybrid mesh: the edge list with dual-face area vectors,
+// dual control volumes, and per-marker boundary area vectors of the boundary vertices.
+// Built deterministically: every sum is taken in a fixed order, so the bits do not depend on the
+// number of threads.
+#include <string>
+#include <vector>
+
+#include "engine/core/vec3.hpp"
+#include "engine/mesh/edges.hpp"
+#include "engine/mesh/mesh.hpp"
+
+namespace mtsflow::mesh {
+
+struct BoundaryMetrics {
+  std::string marker;
+  std::vector<Index> vertices;  ///< ascending mesh vertex ids on this marker
+  std::vector<Vec3> area;       ///< outward area vector of each vertex's share of the marker
+};
+
+struct MedianDual {
+  EdgeList edges;
+  std::vector<Vec3> edge_area;  ///< dual-face area vector of each edge, oriented from i to j
+  std::vector<double> volume;   ///< dual control volume of each vertex
+  std::vector<BoundaryMetrics> boundary;  ///< one per mesh marker, in marker order
+};
+
+/// Requires outward-oriented boundary faces (prepare_boundary) for the boundary area vectors.
+MedianDual build_median_dual(const Mesh& mesh);
+
+/// Sum over vertices of |closure residual| / (sum of |area| at the vertex), maximum over
+/// vertices: the residual is sum of outward edge area vectors plus boundary area vectors.
+double max_closure_error(const Mesh& mesh, const MedianDual& dual);
+
+}  // namespace mtsflow::mesh
