@@ -15,7 +15,17 @@ struct EdgeList {
   Index find(Index a, Index b) const;
 };
 
+/// The cells around each vertex, in ascending cell order, with the vertex's local index in each.
+struct VertexCells {
+  std::vector<std::int64_t> first;  ///< cells of vertex v are entries first[v]..first[v+1]
+  std::vector<Index> cell;
+  std::vector<std::uint8_t> local;
+};
+
+VertexCells vertex_cells(const Mesh& mesh);
+
 EdgeList extract_edges(const Mesh& mesh);
+EdgeList extract_edges(const Mesh& mesh, const VertexCells& around);
 
 /// Largest |i - j| over the edges: the bandwidth of the vertex adjacency matrix.
 Index bandwidth(const EdgeList& edges);

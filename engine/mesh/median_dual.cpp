@@ -11,36 +11,6 @@
 namespace mtsflow::mesh {
 namespace {
 
-/// Compressed rows grouping slot ids by target: rows[t] holds the slots s with target[s] == t in
-/// ascending s (a counting sort), which fixes the order in which contributions are added.
-struct SlotRows {
-  std::vector<std::int64_t> first;
-  std::vector<std::int64_t> slots;
-};
-
-SlotRows group_slots(std::span<const Index> target, Index target_count) {
-  SlotRows rows;
-  rows.first.assign(static_cast<std::size_t>(target_count) + 1, 0);
-  for (Index t : target) ++rows.first[static_cast<std::size_t>(t) + 1];
-  for (std::size_t t = 1; t < rows.first.size(); ++t) rows.first[t] += rows.first[t - 1];
-  rows.slots.resize(target.size());
-  std::vector<std::int64_t> next(rows.first.begin(), rows.first.end() - 1);
-  for (std::size_t s = 0; s < target.size(); ++s)
-    rows.slots[next[target[s]]++] = static_cast<std::int64_t>(s);
-  return rows;
-}
-
-template <class T>
-void gather(const SlotRows& rows, std::span<const T> values, std::span<T> out) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 4096), [&](const auto& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      T sum{};
-      for (auto k = rows.first[t]; k < rows.first[t + 1]; ++k) sum += values[rows.slots[k]];
-      out[t] = sum;
-    }
-  });
-}
-
 BoundaryMetrics marker_metrics(const Mesh& mesh, Index marker) {
   BoundaryMetrics b;
   b.marker = mesh.marker_name(marker);
@@ -73,18 +43,19 @@ BoundaryMetrics marker_metrics(const Mesh& mesh, Index marker) {
 
 MedianDual build_median_dual(const Mesh& mesh) {
   MedianDual dual;
-  dual.edges = extract_edges(mesh);
+  const VertexCells around = vertex_cells(mesh);
+  dual.edges = extract_edges(mesh, around);
   const Index ncell = mesh.cell_count();
+  const Index npoint = mesh.point_count();
 
-  // One slot per (cell, local edge): offsets are a prefix sum of the edge counts.
+  // Pass 1, over cells: each cell's dual pieces, one slot per (cell, local edge) and per
+  // (cell, local vertex).
   std::vector<std::int64_t> edge_slot_first(static_cast<std::size_t>(ncell) + 1, 0);
   for (Index c = 0; c < ncell; ++c)
     edge_slot_first[c + 1] =
         edge_slot_first[c] + static_cast<std::int64_t>(topology(mesh.cell_type(c)).edges.size());
-  std::vector<Index> slot_edge(static_cast<std::size_t>(edge_slot_first[ncell]));
-  std::vector<Vec3> slot_area(slot_edge.size());
+  std::vector<Vec3> slot_area(static_cast<std::size_t>(edge_slot_first[ncell]));
   std::vector<double> slot_volume(mesh.cell_nodes().size());
-
   tbb::parallel_for(tbb::blocked_range<Index>(0, ncell, 1024), [&](const auto& r) {
     std::array<Vec3, max_cell_vertices> x;
     for (Index c = r.begin(); c != r.end(); ++c) {
@@ -92,22 +63,40 @@ MedianDual build_median_dual(const Mesh& mesh) {
       const CellType type = mesh.cell_type(c);
       for (std::size_t k = 0; k < nodes.size(); ++k) x[k] = mesh.point(nodes[k]);
       const CellDual d = compute_cell_dual(type, std::span<const Vec3>(x.data(), nodes.size()));
-      const auto& edges = topology(type).edges;
-      for (std::size_t e = 0; e < edges.size(); ++e) {
-        const Index a = nodes[edges[e].a], b = nodes[edges[e].b];
-        const auto s = static_cast<std::size_t>(edge_slot_first[c]) + e;
-        slot_edge[s] = dual.edges.find(a, b);
-        slot_area[s] = a < b ? d.edge_area[e] : -d.edge_area[e];
-      }
+      const auto e0 = static_cast<std::size_t>(edge_slot_first[c]);
+      for (std::size_t e = 0; e < topology(type).edges.size(); ++e)
+        slot_area[e0 + e] = d.edge_area[e];
       const auto v0 = static_cast<std::size_t>(mesh.cell_offsets()[c]);
       for (std::size_t k = 0; k < nodes.size(); ++k) slot_volume[v0 + k] = d.volume[k];
     }
   });
 
-  dual.edge_area.resize(dual.edges.size());
-  gather<Vec3>(group_slots(slot_edge, dual.edges.size()), slot_area, dual.edge_area);
-  dual.volume.resize(mesh.point_count());
-  gather<double>(group_slots(mesh.cell_nodes(), mesh.point_count()), slot_volume, dual.volume);
+  // Pass 2, over vertices: vertex v sums its cells' pieces in ascending cell order into its
+  // volume and into the edges whose lower end it is. No two tasks write the same value, and the
+  // order of every sum is fixed by the mesh alone.
+  dual.edge_area.assign(dual.edges.size(), Vec3{});
+  dual.volume.assign(npoint, 0.0);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, npoint, 2048), [&](const auto& r) {
+    for (Index v = r.begin(); v != r.end(); ++v) {
+      double volume = 0.0;
+      for (auto k = around.first[v]; k < around.first[v + 1]; ++k) {
+        const Index c = around.cell[k];
+        const int local = around.local[k];
+        const auto nodes = mesh.cell(c);
+        volume += slot_volume[static_cast<std::size_t>(mesh.cell_offsets()[c]) + local];
+        const auto& edges = topology(mesh.cell_type(c)).edges;
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+          const int other =
+              edges[e].a == local ? edges[e].b : (edges[e].b == local ? edges[e].a : -1);
+          if (other < 0 || nodes[other] < v) continue;
+          const Vec3& s = slot_area[static_cast<std::size_t>(edge_slot_first[c]) + e];
+          // The slot is oriented local a -> b; the edge runs from v (lower) to the other end.
+          dual.edge_area[dual.edges.find(v, nodes[other])] += edges[e].a == local ? s : -s;
+        }
+      }
+      dual.volume[v] = volume;
+    }
+  });
 
   dual.boundary.resize(mesh.marker_count());
   tbb::parallel_for(Index{0}, mesh.marker_count(),
