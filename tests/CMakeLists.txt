@@ -11,6 +11,8 @@ function(mtsflow_add_test name)
 endfunction()
 
 add_subdirectory(mesh)
+add_subdirectory(motion)
+add_subdirectory(graph)
 add_subdirectory(io_vtk)
 add_subdirectory(io_hdf5)
 add_subdirectory(io_case)

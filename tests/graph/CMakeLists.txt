@@ -1,0 +1,1 @@
+mtsflow_add_test(test_graph SOURCES test_stage_graph.cpp LIBS mtsflow_graph)

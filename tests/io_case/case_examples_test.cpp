@@ -1,0 +1,53 @@
+// The example cases under cases/ parse, and docs/case-format.md matches the schema.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/case/case.hpp"
+#include "io/case/case_schema.hpp"
+
+namespace mtsflow::io {
+namespace {
+
+const std::string source_dir = MTSFLOW_SOURCE_DIR;
+
+TEST(CaseFileExamples, BoxMotionParses) {
+  const Case c = load_case(source_dir + "/cases/box-motion/case.toml");
+  EXPECT_EQ(c.name, "box-motion");
+  EXPECT_EQ(c.steps, 20);
+  EXPECT_EQ(c.write_every_steps, 5);
+  ASSERT_EQ(c.grids.size(), 1u);
+  EXPECT_EQ(c.grids[0].mesh.source, MeshSource::structured_box);
+  EXPECT_EQ(c.grids[0].mesh.element, mesh::BoxPattern::mixed);
+  EXPECT_EQ(c.grids[0].motion, mesh::MotionKind::rigid);
+}
+
+TEST(CaseFileExamples, SphereInBoxParses) {
+  const Case c = load_case(source_dir + "/cases/sphere-in-box/case.toml");
+  EXPECT_EQ(c.name, "sphere-in-box");
+  EXPECT_EQ(c.steps, 50);
+  ASSERT_EQ(c.grids.size(), 2u);
+  EXPECT_EQ(c.grids[0].mesh.source, MeshSource::gmsh_box);
+  EXPECT_EQ(c.grids[0].motion, mesh::MotionKind::fixed);
+  EXPECT_EQ(c.grids[1].mesh.source, MeshSource::gmsh_sphere_shell);
+  EXPECT_EQ(c.grids[1].motion, mesh::MotionKind::rigid);
+  EXPECT_EQ(c.grids[1].rigid.velocity_m_per_s, (Vec3{0, 0, -1}));
+}
+
+TEST(CaseSchemaMarkdown, DocsMatchTheSchema) {
+  const std::string path = source_dir + "/docs/case-format.md";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << "cannot read " << path;
+  std::ostringstream text;
+  text << in.rdbuf();
+  const auto generated = schema::extract_generated(text.str());
+  ASSERT_TRUE(generated) << path << " lacks the generated-section markers";
+  EXPECT_EQ(*generated, case_schema_markdown())
+      << path << " is out of date: run the mtsflow_case_doc tool (built in io/case) to "
+      << "regenerate its reference section";
+}
+
+}  // namespace
+}  // namespace mtsflow::io
