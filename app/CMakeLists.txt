@@ -1,1 +1,11 @@
+# The `mtsflow` command line: a thin layer that parses, builds, runs and reports.
+add_library(mtsflow_app_core
+  grids.cpp info_command.cpp logging.cpp mesh_command.cpp progress.cpp report.cpp run_command.cpp)
+target_include_directories(mtsflow_app_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mtsflow_app_core
+  PUBLIC mtsflow_engine mtsflow_graph mtsflow_io_case mtsflow_io_gmsh mtsflow_io_vtk
+         mtsflow_io_hdf5 spdlog::spdlog fmt::fmt
+  PRIVATE mtsflow_options)
 
+add_executable(mtsflow main.cpp)
+target_link_libraries(mtsflow PRIVATE mtsflow_app_core CLI11::CLI11 mtsflow_options)

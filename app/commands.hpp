@@ -1,0 +1,17 @@
+#pragma once
+// The subcommands of `mtsflow`. Each returns the process exit code (0 success); bad input throws
+// InputError (exit 1), a failed run RunError (exit 2).
+#include <filesystem>
+#include <optional>
+
+namespace mtsflow::app {
+
+struct GlobalOptions {
+  std::optional<std::filesystem::path> output;  ///< --output, overrides the case's directory
+};
+
+int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& options);
+int run_command(const std::filesystem::path& case_file, const GlobalOptions& options);
+int info_command(const std::filesystem::path& file, bool schema);
+
+}  // namespace mtsflow::app

@@ -1,0 +1,127 @@
+#include "app/grids.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "engine/mesh/box_mesh.hpp"
+#include "io/gmsh/gmsh_generate.hpp"
+#include "io/gmsh/gmsh_read.hpp"
+#include "io/vtk/vtp_writer.hpp"
+#include "io/vtk/vtu_writer.hpp"
+
+namespace mtsflow::app {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+mesh::Mesh make_grid_mesh(const io::GridSpec& spec, const std::filesystem::path& msh_out) {
+  const io::MeshSpec& m = spec.mesh;
+  switch (m.source) {
+    case io::MeshSource::file:
+      return io::read_msh(m.file);
+    case io::MeshSource::structured_box: {
+      mesh::BoxSpec b;
+      b.min_m = m.min_m;
+      b.max_m = m.max_m;
+      b.cells = m.cells;
+      b.pattern = m.element;
+      b.perturbation = m.perturbation;
+      return mesh::make_box_mesh(b);
+    }
+    case io::MeshSource::gmsh_box: {
+      io::GmshBoxSpec b;
+      b.min_m = m.min_m;
+      b.max_m = m.max_m;
+      b.size_m = m.size_m;
+      return io::generate_gmsh_box(b, msh_out);
+    }
+    case io::MeshSource::gmsh_sphere_shell: {
+      io::GmshSphereShellSpec s;
+      s.centre_m = m.centre_m;
+      s.radius_inner_m = m.radius_inner_m;
+      s.radius_outer_m = m.radius_outer_m;
+      s.size_m = m.size_m;
+      return io::generate_gmsh_sphere_shell(s, msh_out);
+    }
+  }
+  throw std::logic_error("make_grid_mesh: unknown mesh source");
+}
+
+PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PreparedGrid g;
+  g.boundary = mesh::prepare_boundary(mesh, source);
+  if (g.boundary.untagged_faces > 0)
+    spdlog::warn("{}: {} exterior faces carry no marker; they were put on marker 'untagged'",
+                 source, g.boundary.untagged_faces);
+  g.renumber = mesh::renumber_rcm(mesh);
+  g.cell_quality = mesh::compute_cell_quality(mesh);
+  g.quality = mesh::summarize_quality(mesh, g.cell_quality);
+  mesh::require_no_inverted(g.quality, source);
+  g.dual = mesh::build_median_dual(mesh);
+  g.colouring = mesh::colour_edges(g.dual.edges, mesh.point_count());
+  g.grid.mesh = std::move(mesh);
+  g.prepare_seconds = seconds_since(t0);
+  return g;
+}
+
+std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder) {
+  std::vector<PreparedGrid> grids;
+  for (const io::GridSpec& spec : c.grids) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool generated = spec.mesh.source == io::MeshSource::gmsh_box ||
+                           spec.mesh.source == io::MeshSource::gmsh_sphere_shell;
+    const std::filesystem::path msh = generated ? mesh_folder / (spec.name + ".msh") : "";
+    if (generated) std::filesystem::create_directories(mesh_folder);
+    mesh::Mesh m = make_grid_mesh(spec, msh);
+    const double make_s = seconds_since(t0);
+    const std::string source = spec.mesh.source == io::MeshSource::file
+                                   ? spec.mesh.file.string()
+                                   : c.file.string() + ": grid '" + spec.name + "'";
+    PreparedGrid g = prepare_grid(std::move(m), source);
+    g.grid.name = spec.name;
+    g.grid.motion = spec.motion;
+    g.grid.rigid = spec.rigid;
+    g.make_seconds = make_s;
+    g.msh_file = spec.mesh.source == io::MeshSource::file ? spec.mesh.file : msh;
+    spdlog::info("grid '{}': {} vertices, {} cells, {} edges in {} colours ({:.2f} s + {:.2f} s)",
+                 spec.name, g.grid.mesh.point_count(), g.grid.mesh.cell_count(),
+                 g.dual.edges.size(), g.colouring.colour_count(), g.make_seconds,
+                 g.prepare_seconds);
+    grids.push_back(std::move(g));
+  }
+  return grids;
+}
+
+std::vector<std::filesystem::path> write_grid_vtk(const PreparedGrid& g,
+                                                  const std::filesystem::path& stem) {
+  std::vector<std::filesystem::path> files;
+  const mesh::Mesh& m = g.grid.mesh;
+  std::vector<double> cell_type(m.cell_count());
+  for (mesh::Index c = 0; c < m.cell_count(); ++c)
+    cell_type[c] = static_cast<double>(m.cell_type(c));
+  const io::Field point_fields[] = {{"dual_volume", 1, g.dual.volume}};
+  const io::Field cell_fields[] = {{"volume", 1, g.cell_quality.volume},
+                                   {"skewness", 1, g.cell_quality.skewness},
+                                   {"aspect_ratio", 1, g.cell_quality.aspect_ratio},
+                                   {"cell_type", 1, cell_type}};
+  files.push_back(stem.string() + ".vtu");
+  io::write_vtu(files.back(), m, point_fields, cell_fields);
+  for (mesh::Index k = 0; k < m.marker_count(); ++k) {
+    const mesh::BoundaryMetrics& b = g.dual.boundary[k];
+    std::vector<double> area;
+    area.reserve(3 * b.area.size());
+    for (const Vec3& a : b.area) area.insert(area.end(), {a.x, a.y, a.z});
+    const io::Field fields[] = {{"area_vector", 3, area}};
+    files.push_back(stem.string() + "_" + b.marker + ".vtp");
+    io::write_vtp(files.back(), m, k, fields);
+  }
+  return files;
+}
+
+}  // namespace mtsflow::app

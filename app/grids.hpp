@@ -1,0 +1,47 @@
+#pragma once
+// Component grids of a case: made (generated or read) from the case's mesh specs, then prepared
+// for the solver: boundary faces oriented, vertices renumbered (RCM), quality checked, median dual
+// and edge colouring built.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/mesh/colouring.hpp"
+#include "engine/mesh/domain.hpp"
+#include "engine/mesh/median_dual.hpp"
+#include "engine/mesh/quality.hpp"
+#include "engine/mesh/renumber.hpp"
+#include "engine/mesh/topology.hpp"
+#include "io/case/case.hpp"
+
+namespace mtsflow::app {
+
+struct PreparedGrid {
+  mesh::ComponentGrid grid;
+  mesh::MedianDual dual;
+  mesh::EdgeColouring colouring;
+  mesh::CellQuality cell_quality;
+  mesh::QualityReport quality;
+  mesh::RenumberReport renumber;
+  mesh::BoundaryReport boundary;
+  double make_seconds = 0.0;     ///< generating or reading the mesh
+  double prepare_seconds = 0.0;  ///< renumbering, checks, dual and colouring
+  std::filesystem::path msh_file;
+};
+
+/// Makes the mesh of one grid spec; Gmsh-generated meshes are also written to msh_out.
+mesh::Mesh make_grid_mesh(const io::GridSpec& spec, const std::filesystem::path& msh_out);
+
+/// Prepares a mesh; `source` names it in error messages (an inverted element is an InputError).
+PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source);
+
+/// Makes and prepares every grid of the case, writing .msh files into mesh_folder.
+std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder);
+
+/// Writes the grid for ParaView: `stem`.vtu with the dual volume (points) and cell quality
+/// (cells), and `stem`_MARKER.vtp per marker with the boundary area vectors. Returns the files
+/// written, the .vtu first.
+std::vector<std::filesystem::path> write_grid_vtk(const PreparedGrid& g,
+                                                  const std::filesystem::path& stem);
+
+}  // namespace mtsflow::app
