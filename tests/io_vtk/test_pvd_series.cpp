@@ -45,7 +45,9 @@ std::vector<ParsedEntry> parse_pvd(const std::filesystem::path& path) {
       const char* value = e->GetAttribute(key);
       return std::string(value ? value : "<missing>");
     };
-    out.push_back({attribute("timestep"), attribute("group"), attribute("part"), attribute("file"),
+    // vtkXMLDataParser drops attributes with empty values, such as group="".
+    out.push_back({attribute("timestep"), e->GetAttribute("group") ? attribute("group") : "",
+                   attribute("part"), attribute("file"),
                    e->GetAttribute("name") ? attribute("name") : ""});
   }
   return out;
@@ -74,6 +76,12 @@ TEST(VtkWriterPvd, SeriesReadsBackWithExactTimesAndRelativeFiles) {
 
   const auto entries = parse_pvd(series.path());
   ASSERT_EQ(entries.size(), 2 * times.size());
+  const std::string text = test::read_text(series.path());
+  std::size_t groups = 0;
+  for (auto at = text.find("group=\"\""); at != std::string::npos;
+       at = text.find("group=\"\"", at + 1))
+    ++groups;
+  EXPECT_EQ(groups, entries.size());
   for (std::size_t k = 0; k < times.size(); ++k) {
     for (int part = 0; part < 2; ++part) {
       const ParsedEntry& e = entries[2 * k + static_cast<std::size_t>(part)];

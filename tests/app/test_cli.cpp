@@ -1,0 +1,167 @@
+// End-to-end tests of the `mtsflow` command line: exit codes, messages, and the files a run
+// leaves for ParaView, read back with VTK's own readers.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "io/hdf5/history.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result mtsflow(const std::string& args) {
+  const std::string cmd = std::string(MTSFLOW_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(MTSFLOW_TEST_TMP) / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+fs::path write_case(const fs::path& folder, const std::string& body) {
+  const fs::path f = folder / "case.toml";
+  std::ofstream(f) << body;
+  return f;
+}
+
+const std::string small_case = R"([case]
+name = "cli-test"
+[time]
+step_s = 0.1
+steps = 4
+[output]
+write_every_steps = 2
+[[grid]]
+name = "box"
+[grid.mesh]
+source = "structured_box"
+element = "mixed"
+min_m = [0.0, 0.0, 0.0]
+max_m = [1.0, 1.0, 1.0]
+cells = [3, 3, 2]
+[grid.motion]
+kind = "rigid"
+velocity_m_per_s = [0.0, 0.0, -1.0]
+centre_m = [0.5, 0.5, 0.5]
+)";
+
+TEST(Cli, HelpExplainsEverySubcommandWithExamples) {
+  const Result r = mtsflow("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* word :
+       {"mesh", "run", "info", "--threads", "--output", "--log-level", "--version", "Example"})
+    EXPECT_NE(r.output.find(word), std::string::npos) << word << "\n" << r.output;
+  EXPECT_EQ(mtsflow("--version").code, 0);
+}
+
+TEST(Cli, BadArgumentsAndMissingFilesExitWithOne) {
+  EXPECT_EQ(mtsflow("").code, 1);
+  EXPECT_EQ(mtsflow("frobnicate").code, 1);
+  const Result r = mtsflow("run /nonexistent/case.toml");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/case.toml"), std::string::npos) << r.output;
+  EXPECT_EQ(mtsflow("--threads 0 run x.toml").code, 1);
+}
+
+TEST(Cli, BadCaseFileNamesFileLineAndKey) {
+  const fs::path dir = scratch("bad_case");
+  std::string body = small_case;
+  body.replace(body.find("step_s"), 6, "stpe_s");
+  const fs::path f = write_case(dir, body);
+  const Result r = mtsflow("run " + f.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(f.string() + ":4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("step_s"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "output" / "history.h5"));  // rejected before any work
+}
+
+TEST(Cli, RunWritesASeriesParaViewOpensWithItsTimes) {
+  const fs::path dir = scratch("run");
+  const fs::path f = write_case(dir, small_case);
+  const fs::path out = dir / "results";
+  const Result r = mtsflow("--threads 2 --output " + out.string() + " run " + f.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  // The .pvd lists steps 0, 2, 4 at t = 0, 0.2, 0.4 s.
+  std::ifstream pvd(out / "solution.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), {});
+  const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="([^"]+)")re");
+  std::vector<double> times;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
+       it != std::sregex_iterator(); ++it) {
+    times.push_back(std::stod((*it)[1]));
+    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    reader->SetFileName((out / (*it)[2].str()).c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    ASSERT_GT(grid->GetNumberOfCells(), 0);
+    vtkDataArray* w = grid->GetPointData()->GetArray("grid_velocity");
+    ASSERT_NE(w, nullptr);
+    EXPECT_DOUBLE_EQ(w->GetComponent(0, 2), -1.0);
+  }
+  ASSERT_EQ(times.size(), 3u) << text;
+  EXPECT_DOUBLE_EQ(times[0], 0.0);
+  EXPECT_DOUBLE_EQ(times[1], 0.2);
+  EXPECT_DOUBLE_EQ(times[2], 0.4);
+
+  // The history holds one row per step: the box falls at 1 m/s and keeps its volume.
+  const mtsflow::io::HistoryData h = mtsflow::io::read_history((out / "history.h5").string());
+  ASSERT_EQ(h.rows(), 5u);
+  const auto& z = h.column("box.centroid_z");
+  const auto& v = h.column("box.dual_volume");
+  for (std::size_t k = 0; k < h.rows(); ++k) {
+    EXPECT_NEAR(z[k] - z[0], -h.time_s[k], 1e-12);
+    EXPECT_NEAR(v[k], 1.0, 1e-12);
+  }
+  EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
+  EXPECT_TRUE(fs::exists(out / "history.csv"));
+  EXPECT_TRUE(fs::exists(out / "step_graph.dot"));
+}
+
+TEST(Cli, MeshWritesGridsAndTable) {
+  const fs::path dir = scratch("mesh");
+  const fs::path f = write_case(dir, small_case);
+  const Result r = mtsflow("mesh " + f.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("vertices"), std::string::npos);
+  EXPECT_NE(r.output.find("pyramids"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "output" / "mesh.pvd"));
+  EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / "box.vtu"));
+  EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / "box_zmin.vtp"));
+}
+
+TEST(Cli, RunThatCannotWriteExitsWithTwo) {
+  const fs::path dir = scratch("unwritable");
+  const fs::path f = write_case(dir, small_case);
+  std::ofstream(dir / "blocker") << "a file where the output folder should be";
+  const Result r = mtsflow("--output " + (dir / "blocker").string() + " run " + f.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("blocker"), std::string::npos) << r.output;
+}
+
+}  // namespace
