@@ -1,1 +1,15 @@
-# filled in by the case work
+# Case files (TOML): a small schema engine, the case schema and the typed builder.
+add_library(mtsflow_io_case
+  problems.cpp
+  schema.cpp
+  schema_validate.cpp
+  schema_markdown.cpp
+  case_schema.cpp
+  case.cpp
+)
+target_link_libraries(mtsflow_io_case PUBLIC mtsflow_engine tomlplusplus::tomlplusplus
+                      PRIVATE mtsflow_options)
+
+# Regenerates the reference part of docs/case-format.md from the schema.
+add_executable(mtsflow_case_doc case_doc_main.cpp)
+target_link_libraries(mtsflow_case_doc PRIVATE mtsflow_io_case mtsflow_options)

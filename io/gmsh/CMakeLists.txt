@@ -1,1 +1,10 @@
-# filled in by the gmsh work
+# Gmsh API integration: session guard, .msh import, model -> Mesh extraction, OpenCASCADE generators.
+add_library(mtsflow_io_gmsh
+  gmsh_session.cpp
+  gmsh_model.cpp
+  gmsh_read.cpp
+  gmsh_generate.cpp
+  gmsh_box.cpp
+  gmsh_sphere_shell.cpp
+)
+target_link_libraries(mtsflow_io_gmsh PUBLIC mtsflow_engine PRIVATE Gmsh::gmsh mtsflow_options)

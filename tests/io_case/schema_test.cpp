@@ -18,9 +18,10 @@ Key demo_schema() {
       integer("count", "", "How many.").at_least(1).required(),
       floating("length_m", "m", "A length.").above(0.0).at_most(10.0).default_to(1.0),
       boolean("verbose", "Talk a lot.").default_to(false),
-      one_of("shape", {"box", "ball"}, "The shape.").default_to(std::string("box")),
+      one_of("shape", {"box", "ball"}, "The shape.").default_to("box"),
       float_array("corner_m", 3, "m", "A corner.").when("shape", {"box"}).required(),
-      integer_array("cells", 2, "", "Cells.").at_least(1).default_to(std::vector<std::int64_t>{2, 2}),
+      integer_array("cells", 2, "", "Cells.")
+          .at_least(1).default_to(std::vector<std::int64_t>{2, 2}),
     }).required(),
     table_array("item", "Items.", {
       string("name", "Name.").required(),

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <thread>
 
 #include "engine/core/error.hpp"
 #include "gmsh_test_support.hpp"
@@ -17,12 +18,21 @@ namespace {
 
 using mesh::Mesh;
 
-void expect_identical(const Mesh& a, const Mesh& b) {
+// Same mesh; points equal bit for bit, or within `ulps` units in the last place.
+void expect_identical(const Mesh& a, const Mesh& b, double ulps = 0.0) {
   ASSERT_EQ(a.point_count(), b.point_count());
   ASSERT_EQ(a.cell_count(), b.cell_count());
   ASSERT_EQ(a.boundary_face_count(), b.boundary_face_count());
   ASSERT_EQ(a.marker_count(), b.marker_count());
-  for (mesh::Index p = 0; p < a.point_count(); ++p) ASSERT_EQ(a.point(p), b.point(p)) << p;
+  for (mesh::Index p = 0; p < a.point_count(); ++p) {
+    if (ulps == 0.0) {
+      ASSERT_EQ(a.point(p), b.point(p)) << p;
+      continue;
+    }
+    const Vec3 d = a.point(p) - b.point(p);
+    const double tol = ulps * 2.3e-16 * std::max(1.0, norm(a.point(p)));
+    ASSERT_LE(std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}), tol) << p;
+  }
   EXPECT_TRUE(std::ranges::equal(a.cell_types(), b.cell_types()));
   EXPECT_TRUE(std::ranges::equal(a.cell_offsets(), b.cell_offsets()));
   EXPECT_TRUE(std::ranges::equal(a.cell_nodes(), b.cell_nodes()));
@@ -79,7 +89,17 @@ TEST(GmshGenerateBox, DeterministicAndRoundTripsThroughMsh) {
   const Mesh b = generate_gmsh_box(box);
   expect_identical(a, b);
   ASSERT_TRUE(std::filesystem::exists(file));
-  expect_identical(a, read_msh(file));
+  // ASCII .msh keeps 16 significant digits: the coordinates read back agree to an ulp or two.
+  expect_identical(a, read_msh(file), 2.0);
+}
+
+TEST(GmshGenerateBox, ConcurrentCallsAreSerialised) {
+  Mesh a, b;
+  std::thread first([&] { a = generate_gmsh_box(box); });
+  std::thread second([&] { b = generate_gmsh_box(box); });
+  first.join();
+  second.join();
+  expect_identical(a, b);
 }
 
 TEST(GmshGenerateBox, EstimateIsTheRightOrder) {

@@ -1,11 +1,16 @@
 // read_msh on meshes of each cell type built with the Gmsh API: counts, markers, node ordering.
 #include <gtest/gtest.h>
 
+#include <gmsh.h>
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <clocale>
 #include <map>
 #include <stdexcept>
 
 #include "gmsh_test_support.hpp"
+#include "io/gmsh/gmsh_model.hpp"
 #include "io/gmsh/gmsh_read.hpp"
 #include "io/gmsh/gmsh_session.hpp"
 
@@ -96,6 +101,38 @@ TEST(GmshImport, MixedMeshHasAllFourCellTypes) {
   }
   EXPECT_EQ(count(m, CellType::hex), 8u);
   EXPECT_NEAR(test::total_volume(m), 2.25, 1e-12);
+}
+
+TEST(GmshImport, BinaryMshRoundTripsExactly) {
+  const auto file = test::scratch("binary.msh");
+  mesh::Mesh written;
+  {
+    GmshSession session;
+    gmsh::model::occ::addSphere(0.1, 0.2, 0.3, 1.0);
+    gmsh::model::occ::synchronize();
+    gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {1}), "sphere");
+    gmsh::model::addPhysicalGroup(3, {1});
+    gmsh::option::setNumber("Mesh.MeshSizeMax", 0.4);
+    gmsh::model::mesh::generate(3);
+    written = mesh_from_gmsh_model(session, "sphere");
+    write_msh(session, file, MshEncoding::binary);
+  }
+  const mesh::Mesh read = read_msh(file);
+  ASSERT_EQ(read.point_count(), written.point_count());
+  for (mesh::Index p = 0; p < read.point_count(); ++p) ASSERT_EQ(read.point(p), written.point(p));
+  EXPECT_TRUE(std::ranges::equal(read.cell_nodes(), written.cell_nodes()));
+  EXPECT_EQ(read.boundary_face_count(), written.boundary_face_count());
+  EXPECT_EQ(read.marker_name(0), "sphere");
+}
+
+TEST(GmshSession, RestoresLocaleAndStackLimit) {
+  const std::string locale = std::setlocale(LC_ALL, nullptr);
+  rlimit before{}, after{};
+  ASSERT_EQ(getrlimit(RLIMIT_STACK, &before), 0);
+  { GmshSession session; }
+  ASSERT_EQ(getrlimit(RLIMIT_STACK, &after), 0);
+  EXPECT_EQ(std::setlocale(LC_ALL, nullptr), locale);
+  EXPECT_EQ(after.rlim_cur, before.rlim_cur);
 }
 
 TEST(GmshSession, IsNotReentrant) {

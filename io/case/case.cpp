@@ -1,0 +1,212 @@
+// The typed builder: parses a case file, validates it against the schema, checks what the schema
+// cannot express (unique names, box corners, radii, mesh files that exist) and reads the values.
+#include "io/case/case.hpp"
+
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "engine/core/error.hpp"
+#include "io/case/case_schema.hpp"
+#include "io/case/schema.hpp"
+
+namespace mtsflow::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+template <class E, std::size_t N>
+E lookup(const std::array<NamedValue<E>, N>& table, const std::string& name, E fallback) {
+  for (const auto& [n, value] : table) {
+    if (n == name) return value;
+  }
+  return fallback;
+}
+
+std::optional<Vec3> vec3(const toml::node* node) {
+  const auto* arr = node ? node->as_array() : nullptr;
+  if (!arr || arr->size() != 3) return std::nullopt;
+  std::array<double, 3> v{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto x = (*arr)[i].value<double>();
+    if (!x) return std::nullopt;
+    v[i] = *x;
+  }
+  return Vec3{v[0], v[1], v[2]};
+}
+
+std::string vec3_text(const Vec3& v) {
+  std::string s = "[";  // appended piecewise: GCC 12 warns (-Wrestrict) on "[" + std::string
+  s += schema::format_number(v.x);
+  s += ", ";
+  s += schema::format_number(v.y);
+  s += ", ";
+  s += schema::format_number(v.z);
+  return s + "]";
+}
+
+void check_box(const toml::table& mesh, const std::string& path, Problems& problems) {
+  const auto lo = vec3(mesh.get("min_m"));
+  const auto hi = vec3(mesh.get("max_m"));
+  if (!lo || !hi) return;
+  if (hi->x > lo->x && hi->y > lo->y && hi->z > lo->z) return;
+  problems.add(schema::position(mesh.get("max_m")->source()),
+               "key '" + path + ".max_m': expected every component > min_m " + vec3_text(*lo) +
+                   ", found " + vec3_text(*hi));
+}
+
+void check_sphere(const toml::table& mesh, const std::string& path, Problems& problems) {
+  const auto inner = mesh["radius_inner_m"].value<double>();
+  const auto outer = mesh["radius_outer_m"].value<double>();
+  if (!inner || !outer || *outer > *inner) return;
+  problems.add(schema::position(mesh.get("radius_outer_m")->source()),
+               "key '" + path + ".radius_outer_m': expected a float > radius_inner_m (" +
+                   schema::format_number(*inner) + "), found " + schema::format_number(*outer));
+}
+
+void check_file(const toml::table& mesh, const std::string& path, const fs::path& folder,
+                Problems& problems) {
+  const auto file = mesh["file"].value<std::string>();
+  if (!file || file->empty()) return;
+  const fs::path resolved = (folder / *file).lexically_normal();
+  std::error_code ec;
+  if (fs::is_regular_file(resolved, ec)) return;
+  problems.add(schema::position(mesh.get("file")->source()),
+               "key '" + path + ".file': expected an existing mesh file, found \"" + *file +
+                   "\" (resolved to '" + resolved.string() + "', which " +
+                   (fs::exists(resolved, ec) ? "is not a regular file" : "does not exist") + ")");
+}
+
+/// Checks across keys that the schema cannot express.
+void check_grids(const toml::table& doc, const fs::path& folder, Problems& problems) {
+  const auto* grids = doc["grid"].as_array();
+  if (!grids) return;
+  std::map<std::string, std::size_t> first_use;
+  for (std::size_t i = 0; i < grids->size(); ++i) {
+    const auto* grid = (*grids)[i].as_table();
+    if (!grid) continue;
+    const std::string path = "grid[" + std::to_string(i) + "]";
+    if (const auto* name = grid->get_as<std::string>("name")) {
+      const auto [it, inserted] = first_use.emplace(name->get(), i);
+      if (!inserted) {
+        problems.add(schema::position(name->source()),
+                     "key '" + path + ".name': expected a unique grid name, found \"" +
+                         name->get() + "\" again (first used by grid[" +
+                         std::to_string(it->second) + "])");
+      }
+    }
+    const auto* mesh = grid->get_as<toml::table>("mesh");
+    const auto source = mesh ? (*mesh)["source"].value<std::string>() : std::nullopt;
+    if (!source) continue;
+    if (*source == "structured_box" || *source == "gmsh_box")
+      check_box(*mesh, path + ".mesh", problems);
+    if (*source == "gmsh_sphere_shell") check_sphere(*mesh, path + ".mesh", problems);
+    if (*source == "file") check_file(*mesh, path + ".mesh", folder, problems);
+  }
+}
+
+MeshSpec read_mesh(toml::node_view<const toml::node> m, const fs::path& folder) {
+  MeshSpec s;
+  s.source = lookup(mesh_source_names, m["source"].value_or(std::string()), s.source);
+  if (const auto file = m["file"].value<std::string>())
+    s.file = (folder / *file).lexically_normal();
+  s.element = lookup(box_pattern_names, m["element"].value_or(std::string()), s.element);
+  s.min_m = vec3(m["min_m"].node()).value_or(s.min_m);
+  s.max_m = vec3(m["max_m"].node()).value_or(s.max_m);
+  if (const auto* cells = m["cells"].as_array()) {
+    for (std::size_t i = 0; i < 3; ++i) {
+      s.cells[i] = static_cast<int>((*cells)[i].value_or(std::int64_t{1}));
+    }
+  }
+  s.perturbation = m["perturbation"].value_or(s.perturbation);
+  s.size_m = m["size_m"].value_or(s.size_m);
+  s.centre_m = vec3(m["centre_m"].node()).value_or(s.centre_m);
+  s.radius_inner_m = m["radius_inner_m"].value_or(s.radius_inner_m);
+  s.radius_outer_m = m["radius_outer_m"].value_or(s.radius_outer_m);
+  return s;
+}
+
+GridSpec read_grid(const toml::table& g, const fs::path& folder) {
+  GridSpec grid;
+  grid.name = g["name"].value_or(std::string());
+  grid.mesh = read_mesh(g["mesh"], folder);
+  const auto motion = g["motion"];
+  grid.motion = lookup(motion_kind_names, motion["kind"].value_or(std::string()), grid.motion);
+  grid.rigid.velocity_m_per_s = vec3(motion["velocity_m_per_s"].node()).value_or(Vec3{});
+  grid.rigid.angular_velocity_rad_per_s =
+      vec3(motion["angular_velocity_rad_per_s"].node()).value_or(Vec3{});
+  grid.rigid.centre_m = vec3(motion["centre_m"].node()).value_or(Vec3{});
+  return grid;
+}
+
+Case read_case(const toml::table& doc, const fs::path& file, const fs::path& folder) {
+  Case c;
+  c.file = file;
+  c.folder = folder;
+  c.name = doc["case"]["name"].value_or(std::string());
+  c.description = doc["case"]["description"].value_or(std::string());
+  c.step_s = doc["time"]["step_s"].value_or(c.step_s);
+  c.steps = doc["time"]["steps"].value_or(c.steps);
+  c.output_directory =
+      (folder / doc["output"]["directory"].value_or(std::string("output"))).lexically_normal();
+  c.write_every_steps = doc["output"]["write_every_steps"].value_or(c.write_every_steps);
+  c.checkpoint_every_steps =
+      doc["output"]["checkpoint_every_steps"].value_or(c.checkpoint_every_steps);
+  if (const auto* grids = doc["grid"].as_array()) {
+    for (const toml::node& g : *grids) c.grids.push_back(read_grid(*g.as_table(), folder));
+  }
+  return c;
+}
+
+fs::path folder_of(const fs::path& file) {
+  std::error_code ec;
+  const fs::path absolute = file.empty() ? fs::current_path(ec) : fs::absolute(file, ec);
+  return (file.empty() ? absolute : absolute.parent_path()).lexically_normal();
+}
+
+}  // namespace
+
+std::string_view to_string(MeshSource source) {
+  for (const auto& [name, value] : mesh_source_names) {
+    if (value == source) return name;
+  }
+  return "?";
+}
+
+Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {
+  const std::string file = file_for_messages.string();
+  toml::table doc;
+  try {
+    doc = toml::parse(toml_text, std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    Problems problems;
+    problems.add(schema::position(e.source()), "malformed TOML: " + std::string(e.description()));
+    problems.throw_if_any(file);
+  }
+  const fs::path folder = folder_of(file_for_messages);
+  Problems problems;
+  schema::validate(case_schema(), doc, problems);
+  check_grids(doc, folder, problems);
+  problems.throw_if_any(file);
+  schema::apply_defaults(case_schema(), doc);
+  return read_case(doc, file_for_messages, folder);
+}
+
+Case load_case(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    throw InputError(file.string() + ": case file not found");
+  }
+  if (fs::is_directory(file, ec)) {
+    throw InputError(file.string() + ": expected a case file, found a folder");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(file.string() + ": cannot read the case file");
+  return parse_case(text.str(), file);
+}
+
+}  // namespace mtsflow::io
