@@ -7,6 +7,7 @@
 #include "engine/mesh/box_mesh.hpp"
 #include "io/gmsh/gmsh_generate.hpp"
 #include "io/gmsh/gmsh_read.hpp"
+#include "io/gmsh/gmsh_write.hpp"
 #include "io/vtk/vtp_writer.hpp"
 #include "io/vtk/vtu_writer.hpp"
 
@@ -74,11 +75,7 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
   std::vector<PreparedGrid> grids;
   for (const io::GridSpec& spec : c.grids) {
     const auto t0 = std::chrono::steady_clock::now();
-    const bool generated = spec.mesh.source == io::MeshSource::gmsh_box ||
-                           spec.mesh.source == io::MeshSource::gmsh_sphere_shell;
-    const std::filesystem::path msh = generated ? mesh_folder / (spec.name + ".msh") : "";
-    if (generated) std::filesystem::create_directories(mesh_folder);
-    mesh::Mesh m = make_grid_mesh(spec, msh);
+    mesh::Mesh m = make_grid_mesh(spec, {});
     const double make_s = seconds_since(t0);
     const std::string source = spec.mesh.source == io::MeshSource::file
                                    ? spec.mesh.file.string()
@@ -88,7 +85,10 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
     g.grid.motion = spec.motion;
     g.grid.rigid = spec.rigid;
     g.make_seconds = make_s;
-    g.msh_file = spec.mesh.source == io::MeshSource::file ? spec.mesh.file : msh;
+    // The grid as the solver uses it (renumbered, boundary outward) for Gmsh and `mtsflow info`.
+    g.msh_file = mesh_folder / (spec.name + ".msh");
+    std::filesystem::create_directories(mesh_folder);
+    io::write_mesh_msh(g.msh_file, g.grid.mesh);
     spdlog::info("grid '{}': {} vertices, {} cells, {} edges in {} colours ({:.2f} s + {:.2f} s)",
                  spec.name, g.grid.mesh.point_count(), g.grid.mesh.cell_count(),
                  g.dual.edges.size(), g.colouring.colour_count(), g.make_seconds,

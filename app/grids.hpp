@@ -35,7 +35,8 @@ mesh::Mesh make_grid_mesh(const io::GridSpec& spec, const std::filesystem::path&
 /// Prepares a mesh; `source` names it in error messages (an inverted element is an InputError).
 PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source);
 
-/// Makes and prepares every grid of the case, writing .msh files into mesh_folder.
+/// Makes and prepares every grid of the case and writes each, as prepared, to
+/// mesh_folder/GRID.msh.
 std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder);
 
 /// Writes the grid for ParaView: `stem`.vtu with the dual volume (points) and cell quality

@@ -32,8 +32,8 @@ const Mesh& million_tets() {
 void set_counters(benchmark::State& state, const Mesh& m) {
   state.counters["cells"] = m.cell_count();
   state.counters["vertices"] = m.point_count();
-  state.counters["cells_per_s"] =
-      benchmark::Counter(static_cast<double>(m.cell_count()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["cells_per_s"] = benchmark::Counter(static_cast<double>(m.cell_count()),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_MedianDual(benchmark::State& state) {

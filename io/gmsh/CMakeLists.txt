@@ -6,5 +6,6 @@ add_library(mtsflow_io_gmsh
   gmsh_generate.cpp
   gmsh_box.cpp
   gmsh_sphere_shell.cpp
+  gmsh_write.cpp
 )
 target_link_libraries(mtsflow_io_gmsh PUBLIC mtsflow_engine PRIVATE Gmsh::gmsh mtsflow_options)

@@ -153,6 +153,25 @@ TEST(Cli, MeshWritesGridsAndTable) {
   EXPECT_TRUE(fs::exists(dir / "output" / "mesh.pvd"));
   EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / "box.vtu"));
   EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / "box_zmin.vtp"));
+
+  // `info` on the written Gmsh mesh prints its element counts, markers and quality.
+  const Result info = mtsflow("info " + (dir / "output" / "mesh" / "box.msh").string());
+  ASSERT_EQ(info.code, 0) << info.output;
+  for (const char* word : {"tets", "pyramids", "prisms", "hexes", "zmin", "xmax", "skewness",
+                           "aspect ratio", "inverted 0", "colours"})
+    EXPECT_NE(info.output.find(word), std::string::npos) << word << "\n" << info.output;
+}
+
+TEST(Cli, InfoOnATruncatedMeshExitsWithOneNamingTheFile) {
+  const fs::path dir = scratch("truncated");
+  const fs::path f = write_case(dir, small_case);
+  ASSERT_EQ(mtsflow("mesh " + f.string()).code, 0);
+  const fs::path msh = dir / "output" / "mesh" / "box.msh";
+  const auto size = fs::file_size(msh);
+  fs::resize_file(msh, size / 2);
+  const Result r = mtsflow("info " + msh.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(msh.string()), std::string::npos) << r.output;
 }
 
 TEST(Cli, RunThatCannotWriteExitsWithTwo) {
