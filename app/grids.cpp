@@ -60,10 +60,12 @@ PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source) {
   if (g.boundary.untagged_faces > 0)
     spdlog::warn("{}: {} exterior faces carry no marker; they were put on marker 'untagged'",
                  source, g.boundary.untagged_faces);
+  // Check before renumbering, so that inverted cells are reported by their index in the input.
+  mesh::require_no_inverted(mesh::summarize_quality(mesh, mesh::compute_cell_quality(mesh)),
+                            source);
   g.renumber = mesh::renumber_rcm(mesh);
   g.cell_quality = mesh::compute_cell_quality(mesh);
   g.quality = mesh::summarize_quality(mesh, g.cell_quality);
-  mesh::require_no_inverted(g.quality, source);
   g.dual = mesh::build_median_dual(mesh);
   g.colouring = mesh::colour_edges(g.dual.edges, mesh.point_count());
   g.grid.mesh = std::move(mesh);

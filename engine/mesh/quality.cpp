@@ -102,7 +102,9 @@ void require_no_inverted(const QualityReport& report, const std::string& source)
     ids += (k ? ", " : "") + std::to_string(report.inverted[k]);
   if (shown < report.inverted.size()) ids += ", ...";
   throw InputError(source + ": " + std::to_string(report.inverted.size()) +
-                   " inverted element(s) (non-positive volume), cell ids (0-based): " + ids);
+                   " inverted element(s) (non-positive volume), cell ids (0-based, in the "
+                   "input's cell order): " +
+                   ids);
 }
 
 }  // namespace mtsflow::mesh

@@ -9,12 +9,15 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
 
+#include "engine/mesh/box_mesh.hpp"
+#include "io/gmsh/gmsh_write.hpp"
 #include "io/hdf5/history.hpp"
 
 namespace {
@@ -172,6 +175,24 @@ TEST(Cli, InfoOnATruncatedMeshExitsWithOneNamingTheFile) {
   const Result r = mtsflow("info " + msh.string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find(msh.string()), std::string::npos) << r.output;
+}
+
+TEST(Cli, InvertedElementsAreRejectedWithTheirIds) {
+  const fs::path dir = scratch("inverted");
+  mtsflow::mesh::BoxSpec s;
+  s.cells = {5, 1, 1};
+  s.pattern = mtsflow::mesh::BoxPattern::hex;
+  mtsflow::mesh::Mesh m = mtsflow::mesh::make_box_mesh(s);
+  // Fold hex 3 inside out. RCM would move it; the message names its index in the file.
+  for (mtsflow::mesh::Index v = 0; v < m.point_count(); ++v)
+    if (std::abs(m.point(v).x - 0.6) < 1e-12) m.point(v).x = 0.85;  // cell 3: [0.85, 0.8]
+  const fs::path msh = dir / "folded.msh";
+  mtsflow::io::write_mesh_msh(msh, m);
+  const Result r = mtsflow("info " + msh.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("folded.msh"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inverted element"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("in the input's cell order): 3"), std::string::npos) << r.output;
 }
 
 TEST(Cli, RunThatCannotWriteExitsWithTwo) {
