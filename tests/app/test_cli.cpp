@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "engine/mesh/box_mesh.hpp"
@@ -44,6 +43,12 @@ fs::path scratch(const std::string& name) {
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
+}
+
+// The value of XML attribute `name` of the element starting at `at`.
+std::string attribute(const std::string& xml, std::size_t at, const std::string& name) {
+  const std::size_t begin = xml.find(name + "=\"", at) + name.size() + 2;
+  return xml.substr(begin, xml.find('"', begin) - begin);
 }
 
 fs::path write_case(const fs::path& folder, const std::string& body) {
@@ -113,13 +118,12 @@ TEST(Cli, RunWritesASeriesParaViewOpensWithItsTimes) {
   // The .pvd lists steps 0, 2, 4 at t = 0, 0.2, 0.4 s.
   std::ifstream pvd(out / "solution.pvd");
   const std::string text((std::istreambuf_iterator<char>(pvd)), {});
-  const std::regex entry(R"re(timestep="([^"]+)"[^>]*file="([^"]+)")re");
   std::vector<double> times;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
-       it != std::sregex_iterator(); ++it) {
-    times.push_back(std::stod((*it)[1]));
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos;
+       at = text.find("<DataSet", at + 1)) {
+    times.push_back(std::stod(attribute(text, at, "timestep")));
     auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-    reader->SetFileName((out / (*it)[2].str()).c_str());
+    reader->SetFileName((out / attribute(text, at, "file")).c_str());
     reader->Update();
     vtkUnstructuredGrid* grid = reader->GetOutput();
     ASSERT_GT(grid->GetNumberOfCells(), 0);
