@@ -2,3 +2,4 @@
 add_executable(bench_mesh bench_mesh.cpp)
 target_link_libraries(bench_mesh PRIVATE mtsflow_engine benchmark::benchmark mtsflow_options)
 include(rigid.cmake)
+include(structure.cmake)

@@ -13,3 +13,4 @@ add_library(mtsflow_engine
 target_include_directories(mtsflow_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtsflow_engine PUBLIC TBB::tbb PRIVATE mtsflow_options)
 add_subdirectory(rigid)
+add_subdirectory(structure)
