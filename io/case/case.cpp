@@ -79,6 +79,25 @@ void check_file(const toml::table& mesh, const std::string& path, const fs::path
                    (fs::exists(resolved, ec) ? "is not a regular file" : "does not exist") + ")");
 }
 
+void check_structure(const toml::table& doc, const fs::path& folder, Problems& problems) {
+  const auto* s = doc.get_as<toml::table>("structure");
+  if (!s) return;
+  if (const auto file = (*s)["modes_file"].value<std::string>(); file && !file->empty()) {
+    const fs::path resolved = (folder / *file).lexically_normal();
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec))
+      problems.add(schema::position(s->get("modes_file")->source()),
+                   "key 'structure.modes_file': expected an existing file, found \"" + *file +
+                       "\" (resolved to '" + resolved.string() + "')");
+  }
+  const auto* k = s->get_as<toml::array>("generalized_stiffness");
+  const std::int64_t modes = (*s)["mode_count"].value_or(std::int64_t{4});
+  if (k && static_cast<std::int64_t>(k->size()) < modes)
+    problems.add(schema::position(k->source()),
+                 "key 'structure.generalized_stiffness': expected at least mode_count = " +
+                     std::to_string(modes) + " values, found " + std::to_string(k->size()));
+}
+
 /// Checks across keys that the schema cannot express.
 void check_grids(const toml::table& doc, const fs::path& folder, Problems& problems) {
   const auto* grids = doc["grid"].as_array();
@@ -141,7 +160,12 @@ GridSpec read_grid(const toml::table& g, const fs::path& folder) {
   return grid;
 }
 
-Case read_case(const toml::table& doc, const fs::path& file, const fs::path& folder) {
+/// `has` tells which optional modules the file itself holds (apply_defaults creates every table).
+struct Present {
+  bool structure = false, rigid = false;
+};
+
+Case read_case(const toml::table& doc, const fs::path& file, const fs::path& folder, Present has) {
   Case c;
   c.file = file;
   c.folder = folder;
@@ -156,6 +180,30 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
       doc["output"]["checkpoint_every_steps"].value_or(c.checkpoint_every_steps);
   if (const auto* grids = doc["grid"].as_array()) {
     for (const toml::node& g : *grids) c.grids.push_back(read_grid(*g.as_table(), folder));
+  }
+  if (const auto s = doc["structure"]; has.structure) {
+    StructureSpec st;
+    st.modes_file = (folder / s["modes_file"].value_or(std::string())).lexically_normal();
+    st.mode_count = static_cast<int>(s["mode_count"].value_or(std::int64_t{4}));
+    for (const toml::node& k : *s["generalized_stiffness"].as_array())
+      st.generalized_stiffness.push_back(k.value_or(0.0));
+    st.damping_ratio = s["damping_ratio"].value_or(0.0);
+    st.release_load_n = vec3(s["release_load_n"].node()).value_or(Vec3{});
+    st.attachment_point_m = vec3(s["attachment_point_m"].node()).value_or(Vec3{});
+    c.structure = st;
+  }
+  if (const auto r = doc["rigid"]; has.rigid) {
+    RigidSpec rg;
+    rg.mass_kg = r["mass_kg"].value_or(rg.mass_kg);
+    if (const auto* inertia = r["inertia_kg_m2"].as_array())
+      for (std::size_t i = 0; i < 6; ++i) rg.inertia_kg_m2[i] = (*inertia)[i].value_or(0.0);
+    rg.quaternion = r["attitude"].value_or(std::string("quaternion")) == "quaternion";
+    rg.position_m = vec3(r["position_m"].node()).value_or(Vec3{});
+    rg.velocity_m_per_s = vec3(r["velocity_m_per_s"].node()).value_or(Vec3{});
+    rg.angular_velocity_rad_per_s = vec3(r["angular_velocity_rad_per_s"].node()).value_or(Vec3{});
+    rg.euler_angles_deg = vec3(r["euler_angles_deg"].node()).value_or(Vec3{});
+    rg.gravity_m_per_s2 = r["gravity_m_per_s2"].value_or(rg.gravity_m_per_s2);
+    c.rigid = rg;
   }
   return c;
 }
@@ -189,9 +237,14 @@ Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {
   Problems problems;
   schema::validate(case_schema(), doc, problems);
   check_grids(doc, folder, problems);
+  check_structure(doc, folder, problems);
+  if (!doc.contains("grid") && !doc.contains("structure") && !doc.contains("rigid"))
+    problems.add(schema::position(doc.source()),
+                 "expected at least one of [[grid]], [structure] or [rigid], found none");
   problems.throw_if_any(file);
+  const Present has{doc.contains("structure"), doc.contains("rigid")};
   schema::apply_defaults(case_schema(), doc);
-  return read_case(doc, file_for_messages, folder);
+  return read_case(doc, file_for_messages, folder, has);
 }
 
 Case load_case(const fs::path& file) {

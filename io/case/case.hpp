@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +40,29 @@ struct GridSpec {
   mesh::RigidMotion rigid;  ///< zero unless motion = rigid
 };
 
+/// [structure]: the carrier wing's modal model and its release from a static load.
+struct StructureSpec {
+  std::filesystem::path modes_file;  ///< resolved against the case folder
+  int mode_count = 4;
+  std::vector<double> generalized_stiffness;  ///< 1/s^2, one per mode (at least mode_count)
+  double damping_ratio = 0.0;
+  Vec3 release_load_n;
+  Vec3 attachment_point_m;
+};
+
+/// [rigid]: a 6-DOF body in free flight under gravity.
+struct RigidSpec {
+  double mass_kg = 4.124;
+  std::array<double, 6> inertia_kg_m2{0.009, 0.122, 0.126,
+                                      0.0,   0.0,   0.002};  ///< Ix Iy Iz Ixy Iyz Ixz
+  bool quaternion = true;
+  Vec3 position_m;  ///< CFD axes
+  Vec3 velocity_m_per_s;
+  Vec3 angular_velocity_rad_per_s;
+  Vec3 euler_angles_deg;
+  double gravity_m_per_s2 = 9.80665;
+};
+
 struct Case {
   std::filesystem::path file;    ///< the case file, as given
   std::filesystem::path folder;  ///< absolute folder of the case file
@@ -50,6 +74,8 @@ struct Case {
   std::int64_t write_every_steps = 1;
   std::int64_t checkpoint_every_steps = 0;  ///< 0: only at the end
   std::vector<GridSpec> grids;
+  std::optional<StructureSpec> structure;
+  std::optional<RigidSpec> rigid;
 };
 
 /// Reads and checks a case file; throws InputError listing every problem found.

@@ -72,7 +72,43 @@ schema::Key make_case_schema() {
         float_array("centre_m", 3, "m", "Centre of rotation at t = 0; it moves with the grid.")
             .default_to(zero).when("kind", rigid),
       }),
-    }).required().at_least_count(1),
+    }),
+    table("structure", "Modal structural dynamics of the carrier wing (paper section 2.3, "
+          "docs/theory/structure.md). The run starts from the static deflection under "
+          "`release_load_n` and the load vanishes at t = 0 (free vibration in vacuum).", {
+      string("modes_file", "Modal deflection table (CSV: node, x_m, y_m, dz of each mode), "
+             "relative to the case file's folder.").not_empty().required(),
+      integer("mode_count", "", "Number of modes used (the reference uses 4).")
+          .in_range(1, 64).default_to(std::int64_t{4}),
+      float_array("generalized_stiffness", 0, "1/s^2", "Generalized stiffness K_ii = omega_i^2 "
+                  "of each mode (mass-normalised shapes: M = I); at least mode_count values.")
+          .above(0.0).required(),
+      floating("damping_ratio", "", "Modal damping ratio of every mode, G = 2 zeta omega "
+               "(0: undamped).").in_range(0.0, 1.0).default_to(0.0),
+      float_array("release_load_n", 3, "N", "Concentrated load held at the attachment point "
+                  "before release (CFD axes, z up).").default_to(zero),
+      float_array("attachment_point_m", 3, "m", "Where the load acts (x, y on the wing plane).")
+          .default_to(zero),
+    }),
+    table("rigid", "6-DOF rigid body (paper section 2.4, docs/theory/rigid-body.md): free "
+          "flight under gravity. Defaults: the store of the reference case.", {
+      floating("mass_kg", "kg", "Mass.").above(0.0).default_to(4.124),
+      float_array("inertia_kg_m2", 6, "kg m^2", "Ix, Iy, Iz, Ixy, Iyz, Ixz about the centre of "
+                  "mass, body axes (x forward, y right, z down).")
+          .default_to(std::vector<double>{0.009, 0.122, 0.126, 0.0, 0.0, 0.002}),
+      one_of("attitude", {"euler", "quaternion"}, "Attitude parametrisation (Euler angles are "
+             "singular at pitch +-90 deg).").default_to("quaternion"),
+      float_array("position_m", 3, "m", "Initial centre of mass, CFD axes (x aft, y right "
+                  "wing, z up).").default_to(zero),
+      float_array("velocity_m_per_s", 3, "m/s", "Initial velocity (u, v, w), body axes.")
+          .default_to(zero),
+      float_array("angular_velocity_rad_per_s", 3, "rad/s", "Initial (p, q, r), body axes.")
+          .default_to(zero),
+      float_array("euler_angles_deg", 3, "deg", "Initial roll, pitch, yaw (earth axes x "
+                  "forward, y right, z down).").default_to(zero),
+      floating("gravity_m_per_s2", "m/s^2", "Gravitational acceleration.").at_least(0.0)
+          .default_to(9.80665),
+    }),
   });
   // clang-format on
 }

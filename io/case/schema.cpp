@@ -163,7 +163,9 @@ std::string describe_expected(const Key& key) {
     case Kind::boolean:
       return "a boolean";
     case Kind::float_array:
-      return with_bounds("an array of " + std::to_string(key.length) + " floats", key);
+      return with_bounds(key.length == 0 ? std::string("a non-empty array of floats")
+                                         : "an array of " + std::to_string(key.length) + " floats",
+                         key);
     case Kind::integer_array:
       return with_bounds("an array of " + std::to_string(key.length) + " integers", key);
     case Kind::table:

@@ -62,7 +62,7 @@ struct Key {
   Default default_value;
   std::vector<std::string> allowed;  ///< string_enum
   std::optional<Bound> min, max;     ///< integer, floating, and array elements
-  std::size_t length = 0;            ///< fixed-length arrays
+  std::size_t length = 0;            ///< fixed-length arrays; 0: any non-zero length
   bool non_empty = false;            ///< string
   std::size_t min_count = 0;         ///< table_array
   std::optional<Condition> used_when;

@@ -27,7 +27,7 @@ std::string type_text(const Key& key) {
     case Kind::boolean:
       return "boolean";
     case Kind::float_array:
-      return "float[" + std::to_string(key.length) + "]";
+      return key.length == 0 ? std::string("float[]") : "float[" + std::to_string(key.length) + "]";
     case Kind::integer_array:
       return "integer[" + std::to_string(key.length) + "]";
     case Kind::table:

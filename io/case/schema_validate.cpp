@@ -175,7 +175,7 @@ class Validator {
   void check_array(const Key& key, const toml::node& node, const std::string& path) {
     const auto* arr = node.as_array();
     if (!arr) return wrong(key, node, path, true);
-    bool ok = arr->size() == key.length;
+    bool ok = key.length == 0 ? !arr->empty() : arr->size() == key.length;
     for (const toml::node& e : *arr) {
       const auto v = number(e, key.kind == Kind::integer_array);
       ok = ok && v && within(key, *v);

@@ -198,10 +198,10 @@ TEST(CaseFileErrors, MissingRequiredKey) {
             "(required)");
 }
 
-TEST(CaseFileErrors, MissingRequiredTableAndGrids) {
+TEST(CaseFileErrors, MissingRequiredTableAndAnythingToRun) {
   const std::string m = error_of("[case]\nname = \"x\"\n");
   expect_contains(m, "key 'time' is missing: expected a table (required)");
-  expect_contains(m, "key 'grid' is missing: expected an array of at least 1 tables [[grid]]");
+  expect_contains(m, "expected at least one of [[grid]], [structure] or [rigid], found none");
 }
 
 TEST(CaseFileErrors, DuplicateGridName) {

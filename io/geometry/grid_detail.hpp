@@ -1,0 +1,52 @@
+#pragma once
+// Internal steps of the grid generators (io/geometry only): OpenCASCADE solids of the wing and
+// store in the current Gmsh model, and the target edge-length functions.
+#include <vector>
+
+#include "engine/core/vec3.hpp"
+#include "io/geometry/geometry_spec.hpp"
+#include "io/geometry/section_table.hpp"
+#include "io/geometry/shapes.hpp"
+
+namespace mtsflow::geometry::detail {
+
+/// Wing solid (ruled between the root and tip sections, flat tip, root face in y = 0) in the
+/// current model; returns its volume tag. Needs an open GmshSession.
+int add_wing_solid(const WingSpec& wing, const SectionTable& section);
+
+/// Store solid in its body frame (nose at the origin, axis +x, delta wing in z = 0); returns its
+/// volume tag.
+int add_store_solid(const StoreSpec& store);
+
+struct Box {
+  Vec3 lo, hi;
+};
+
+/// Target edge lengths of a background grid: fine on the wing (finer on its edges), a plateau
+/// in the fall-path box, growing linearly with the distance from both, capped at far_m.
+struct BackgroundSizes {
+  WingSpec wing;
+  double wing_m = 0, edge_m = 0, fall_m = 0, far_m = 0, growth = 0;
+  bool fall_path = false;
+  Box fall;
+  double operator()(const Vec3& p) const;
+};
+
+/// Target edge lengths of a store grid: body_m on the body, plate_m on the delta wing, growing
+/// linearly with the distance, capped at far_m.
+struct StoreSizes {
+  StoreSpec store;
+  StorePlacement placement;
+  double body_m = 0, plate_m = 0, far_m = 0, growth = 0;
+  double operator()(const Vec3& p) const;
+};
+
+BackgroundSizes background_sizes(const ReferenceGeometry& g, MeshLevel level, bool fall_path);
+StoreSizes store_sizes(const ReferenceGeometry& g, MeshLevel level, bool alone);
+
+/// The fall-path refinement box (CFD frame), from the store's sampled surface.
+Box fall_path_box(const ReferenceGeometry& g);
+/// Bounding box of the store in the CFD frame (sampled surface points).
+Box store_bounds(const StoreSpec& store);
+
+}  // namespace mtsflow::geometry::detail
