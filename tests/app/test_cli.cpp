@@ -199,6 +199,83 @@ TEST(Cli, InvertedElementsAreRejectedWithTheirIds) {
   EXPECT_NE(r.output.find("in the input's cell order): 3"), std::string::npos) << r.output;
 }
 
+TEST(Cli, WingReleasedInVacuumKeepsItsEnergyAndWritesItsSurface) {
+  const fs::path dir = scratch("wing");
+  const fs::path modes =
+      fs::path(MTSFLOW_SOURCE_DIR) / "data" / "agard445" / "modes_121node_dz.csv";
+  const fs::path f = write_case(dir, R"([case]
+name = "wing"
+[time]
+step_s = 1.0e-4
+steps = 300
+[output]
+write_every_steps = 100
+[structure]
+modes_file = ")" + modes.string() + R"("
+generalized_stiffness = [3637.72115, 57501.1281, 92275.89, 330845.6]
+release_load_n = [0.0, 0.0, -40.442]
+attachment_point_m = [0.636425, 0.381, 0.0]
+)");
+  const Result r = mtsflow("run " + f.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto h = mtsflow::io::read_history((dir / "output" / "history.h5").string());
+  ASSERT_EQ(h.rows(), 301u);
+  const auto& energy = h.column("wing.energy");
+  // Undamped, unforced: the trapezoidal rule conserves the modal energy to round-off.
+  for (double e : energy) EXPECT_NEAR(e, energy.front(), 1e-12 * energy.front());
+  EXPECT_GT(energy.front(), 0.0);
+  // Released from the weight's static deflection: the tip starts below the plane, at rest.
+  EXPECT_LT(h.column("wing.tip_te_dz").front(), -5e-3);
+  EXPECT_EQ(h.column("wing.xidot_1").front(), 0.0);
+  std::ifstream pvd(dir / "output" / "wing.pvd");
+  const std::string text((std::istreambuf_iterator<char>(pvd)), {});
+  std::vector<double> times;
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos;
+       at = text.find("<DataSet", at + 1))
+    times.push_back(std::stod(attribute(text, at, "timestep")));
+  ASSERT_EQ(times.size(), 4u) << text;  // steps 0, 100, 200, 300
+  for (std::size_t k = 0; k < times.size(); ++k)
+    EXPECT_NEAR(times[k], 0.01 * static_cast<double>(k), 1e-15);
+}
+
+TEST(Cli, StoreFallsFreelyUnderGravity) {
+  const fs::path dir = scratch("store");
+  const fs::path f = write_case(dir, R"([case]
+name = "store"
+[time]
+step_s = 0.01
+steps = 50
+[rigid]
+position_m = [0.5, 0.381, -0.12]
+euler_angles_deg = [10.0, -5.0, 3.0]
+)");
+  const Result r = mtsflow("run " + f.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto h = mtsflow::io::read_history((dir / "output" / "history.h5").string());
+  ASSERT_EQ(h.rows(), 51u);
+  for (std::size_t k = 0; k < h.rows(); ++k) {
+    const double t = h.time_s[k];
+    EXPECT_NEAR(h.column("store.z")[k], -0.12 - 0.5 * 9.80665 * t * t, 1e-12);
+    EXPECT_NEAR(h.column("store.x")[k], 0.5, 1e-12);
+    EXPECT_NEAR(h.column("store.roll")[k], 10.0, 1e-9);
+  }
+}
+
+TEST(Cli, BadInertiaNamesTheKey) {
+  const fs::path dir = scratch("inertia");
+  const fs::path f = write_case(dir, R"([case]
+name = "store"
+[time]
+step_s = 0.01
+steps = 5
+[rigid]
+inertia_kg_m2 = [0.009, 0.122, 0.126, 0.0, 0.0, 0.5]
+)");
+  const Result r = mtsflow("run " + f.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("rigid.inertia_kg_m2"), std::string::npos) << r.output;
+}
+
 TEST(Cli, RunThatCannotWriteExitsWithTwo) {
   const fs::path dir = scratch("unwritable");
   const fs::path f = write_case(dir, small_case);

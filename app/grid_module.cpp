@@ -1,0 +1,146 @@
+// Moving component grids: each rigid grid is moved to its position at the step's time and its
+// median-dual metrics are rebuilt, as the ALE flow solver will; the geometric invariants (dual
+// volume, centroid, closure) are recorded.
+#include <fmt/core.h>
+
+#include "app/run_module.hpp"
+#include "engine/core/error.hpp"
+#include "engine/motion/rigid_motion.hpp"
+#include "io/vtk/pvd_series.hpp"
+#include "io/vtk/vtu_writer.hpp"
+
+namespace mtsflow::app {
+namespace {
+
+struct GridState {
+  std::vector<Vec3> x0;  ///< vertex positions at t = 0
+  double volume = 0.0, closure = 0.0;
+  Vec3 centroid;
+};
+
+void measure(const PreparedGrid& g, GridState& s) {
+  s.volume = 0.0;
+  Vec3 moment;
+  const mesh::Mesh& m = g.grid.mesh;
+  for (mesh::Index v = 0; v < m.point_count(); ++v) {  // serial: same bits on any thread count
+    s.volume += g.dual.volume[v];
+    moment += g.dual.volume[v] * m.point(v);
+  }
+  s.centroid = (1.0 / s.volume) * moment;
+  s.closure = mesh::max_closure_error(m, g.dual);
+}
+
+std::vector<double> grid_velocity(const PreparedGrid& g, double time_s) {
+  const mesh::Mesh& m = g.grid.mesh;
+  std::vector<double> w(3 * static_cast<std::size_t>(m.point_count()), 0.0);
+  if (g.grid.motion != mesh::MotionKind::rigid) return w;
+  const mesh::RigidMotion& r = g.grid.rigid;
+  const Vec3 c = r.centre_m + time_s * r.velocity_m_per_s;
+  for (mesh::Index v = 0; v < m.point_count(); ++v) {
+    const Vec3 u = r.velocity_m_per_s + cross(r.angular_velocity_rad_per_s, m.point(v) - c);
+    w[3 * v] = u.x;
+    w[3 * v + 1] = u.y;
+    w[3 * v + 2] = u.z;
+  }
+  return w;
+}
+
+class GridModule final : public RunModule {
+ public:
+  GridModule(std::vector<PreparedGrid> grids, const RunClock& clock, std::filesystem::path out)
+      : grids_(std::move(grids)),
+        state_(grids_.size()),
+        clock_(clock),
+        out_(std::move(out)),
+        pvd_(out_ / "solution.pvd") {
+    for (std::size_t k = 0; k < grids_.size(); ++k) {
+      const auto& m = grids_[k].grid.mesh;
+      state_[k].x0.assign(m.points().begin(), m.points().end());
+      measure(grids_[k], state_[k]);
+    }
+  }
+
+  std::vector<io::Column> columns() const override {
+    std::vector<io::Column> c;
+    for (const PreparedGrid& g : grids_) {
+      const std::string& n = g.grid.name;
+      for (const char* axis : {"x", "y", "z"}) c.push_back({n + ".centroid_" + axis, "m"});
+      c.push_back({n + ".dual_volume", "m^3"});
+      c.push_back({n + ".closure_error", "1"});
+    }
+    return c;
+  }
+
+  void record(std::vector<double>& row) const override {
+    for (const GridState& s : state_)
+      row.insert(row.end(), {s.centroid.x, s.centroid.y, s.centroid.z, s.volume, s.closure});
+  }
+
+  std::vector<graph::StageGraph::StageId> add_stages(graph::StageGraph& g) override {
+    std::vector<graph::StageGraph::StageId> done;
+    for (std::size_t k = 0; k < grids_.size(); ++k) {
+      if (grids_[k].grid.motion != mesh::MotionKind::rigid) continue;
+      const auto move = g.add("move " + grids_[k].grid.name, [this, k] {
+        motion::apply_rigid_motion(grids_[k].grid.rigid, state_[k].x0, clock_.time_s,
+                                   grids_[k].grid.mesh.points());
+      });
+      done.push_back(g.add("metrics " + grids_[k].grid.name,
+                           [this, k] {
+                             grids_[k].dual = mesh::build_median_dual(grids_[k].grid.mesh);
+                             measure(grids_[k], state_[k]);
+                             if (!(state_[k].closure < 1e-10))
+                               throw RunError(fmt::format(
+                                   "step {}: grid '{}' lost closure of its control volumes "
+                                   "(error {:.3e})",
+                                   clock_.step, grids_[k].grid.name, state_[k].closure));
+                           },
+                           {move}));
+    }
+    return done;
+  }
+
+  void write_snapshot() override {
+    for (std::size_t k = 0; k < grids_.size(); ++k) {
+      const std::vector<double> w = grid_velocity(grids_[k], clock_.time_s);
+      const io::Field fields[] = {{"dual_volume", 1, grids_[k].dual.volume},
+                                  {"grid_velocity", 3, w}};
+      const auto file =
+          out_ / "solution" / fmt::format("{}_{:06d}.vtu", grids_[k].grid.name, clock_.step);
+      io::write_vtu(file, grids_[k].grid.mesh, fields);
+      pvd_.add(clock_.time_s, static_cast<int>(k), file, grids_[k].grid.name);
+    }
+    pvd_.write();
+  }
+
+  void checkpoint(io::CheckpointData& data) const override {
+    for (const PreparedGrid& g : grids_) {
+      std::vector<double> x;
+      x.reserve(3 * g.grid.mesh.points().size());
+      for (const Vec3& p : g.grid.mesh.points()) x.insert(x.end(), {p.x, p.y, p.z});
+      data.reals["grids/" + g.grid.name + "/points"] = std::move(x);
+    }
+  }
+
+  void finish() override {
+    for (std::size_t k = 0; k < grids_.size(); ++k)
+      fmt::print("grid '{}': centroid ({:.6f}, {:.6f}, {:.6f}) m, dual volume {:.12e} m^3\n",
+                 grids_[k].grid.name, state_[k].centroid.x, state_[k].centroid.y,
+                 state_[k].centroid.z, state_[k].volume);
+  }
+
+ private:
+  std::vector<PreparedGrid> grids_;
+  std::vector<GridState> state_;
+  const RunClock& clock_;
+  std::filesystem::path out_;
+  io::PvdSeries pvd_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunModule> make_grid_module(std::vector<PreparedGrid> grids, const RunClock& clock,
+                                            const std::filesystem::path& out) {
+  return std::make_unique<GridModule>(std::move(grids), clock, out);
+}
+
+}  // namespace mtsflow::app
