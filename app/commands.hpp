@@ -3,11 +3,13 @@
 // InputError (exit 1), a failed run RunError (exit 2).
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace mtsflow::app {
 
 struct GlobalOptions {
   std::optional<std::filesystem::path> output;  ///< --output, overrides the case's directory
+  std::optional<std::string> level;  ///< --level of `mesh` and `run`: reference grids' level
 };
 
 int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& options);

@@ -5,6 +5,8 @@
 #include <chrono>
 
 #include "engine/mesh/box_mesh.hpp"
+#include "io/geometry/geometry_spec.hpp"
+#include "io/geometry/grids.hpp"
 #include "io/gmsh/gmsh_generate.hpp"
 #include "io/gmsh/gmsh_read.hpp"
 #include "io/gmsh/gmsh_write.hpp"
@@ -20,9 +22,32 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-mesh::Mesh make_grid_mesh(const io::GridSpec& spec, const std::filesystem::path& msh_out) {
+geometry::ReferenceGeometry reference_geometry(const io::Case& c) {
+  geometry::ReferenceGeometry g;
+  g.wing.section_file = c.geometry.section_file;
+  g.store.nose_position_m = c.geometry.store_nose_m;
+  return g;
+}
+
+mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const GridOptions& options) {
   const io::MeshSpec& m = spec.mesh;
+  const std::filesystem::path msh_out;  // the prepared grid is written by build_grids
   switch (m.source) {
+    case io::MeshSource::reference: {
+      const geometry::ReferenceGeometry g = reference_geometry(c);
+      const std::string level = options.level.value_or(m.level);
+      const auto kind = m.reference_grid == "store"         ? geometry::GridKind::store
+                        : m.reference_grid == "wing_alone"  ? geometry::GridKind::wing_alone
+                        : m.reference_grid == "store_alone" ? geometry::GridKind::store_alone
+                                                            : geometry::GridKind::background;
+      geometry::CachedGrid cached = geometry::cached_grid(
+          kind, g, geometry::parse_mesh_level(level, "--level"), options.cache_folder);
+      spdlog::info("grid '{}': reference {} grid, level {}, {} ({:.1f} s)", spec.name,
+                   m.reference_grid, level,
+                   cached.from_cache ? "from the cache " + cached.msh_file.string() : "generated",
+                   cached.time_s);
+      return std::move(cached.mesh);
+    }
     case io::MeshSource::file:
       return io::read_msh(m.file);
     case io::MeshSource::structured_box: {
@@ -73,11 +98,14 @@ PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source) {
   return g;
 }
 
-std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder) {
+std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder,
+                                      const GridOptions& options) {
+  bool reference = false;
   std::vector<PreparedGrid> grids;
   for (const io::GridSpec& spec : c.grids) {
     const auto t0 = std::chrono::steady_clock::now();
-    mesh::Mesh m = make_grid_mesh(spec, {});
+    mesh::Mesh m = make_grid_mesh(c, spec, options);
+    reference = reference || spec.mesh.source == io::MeshSource::reference;
     const double make_s = seconds_since(t0);
     const std::string source = spec.mesh.source == io::MeshSource::file
                                    ? spec.mesh.file.string()
@@ -96,6 +124,10 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
                  g.dual.edges.size(), g.colouring.colour_count(), g.make_seconds,
                  g.prepare_seconds);
     grids.push_back(std::move(g));
+  }
+  if (reference) {  // the attachment point and the store's placement, written with the geometry
+    geometry::write_attachment_csv(mesh_folder / "attachment.csv", reference_geometry(c));
+    spdlog::info("wrote {}", (mesh_folder / "attachment.csv").string());
   }
   return grids;
 }

@@ -3,6 +3,7 @@
 // for the solver: boundary faces oriented, vertices renumbered (RCM), quality checked, median dual
 // and edge colouring built.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,15 +30,23 @@ struct PreparedGrid {
   std::filesystem::path msh_file;
 };
 
-/// Makes the mesh of one grid spec; Gmsh-generated meshes are also written to msh_out.
-mesh::Mesh make_grid_mesh(const io::GridSpec& spec, const std::filesystem::path& msh_out);
+/// How the grids of a case are made beyond the case file: the cache folder of the reference
+/// grids and the command line's --level, which overrides every reference grid's level.
+struct GridOptions {
+  std::filesystem::path cache_folder;
+  std::optional<std::string> level;
+};
+
+/// Makes the mesh of one grid spec of case c.
+mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const GridOptions& options);
 
 /// Prepares a mesh; `source` names it in error messages (an inverted element is an InputError).
 PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source);
 
 /// Makes and prepares every grid of the case and writes each, as prepared, to
 /// mesh_folder/GRID.msh.
-std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder);
+std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::path& mesh_folder,
+                                      const GridOptions& options);
 
 /// Writes the grid for ParaView: `stem`.vtu with the dual volume (points) and cell quality
 /// (cells), and `stem`_MARKER.vtp per marker with the boundary area vectors. Returns the files

@@ -45,11 +45,18 @@ int main(int argc, char** argv) {
                                   "Generate or read every grid of a case, check quality, "
                                   "build the median dual, write .msh/.vtu/.vtp/.pvd");
   mesh->add_option("case", case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
-  mesh->footer("Example: mtsflow mesh cases/sphere-in-box/case.toml");
+  std::string level;
+  mesh->add_option("--level", level, "Level of the reference grids (overrides the case)")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  mesh->footer(
+      "Examples: mtsflow mesh cases/sphere-in-box/case.toml\n"
+      "          mtsflow mesh cases/agard445-store/case.toml --level medium");
   auto* run = app.add_subcommand("run",
                                  "Run a case: the time loop with its histories (HDF5 + CSV), "
                                  "ParaView series and checkpoints");
   run->add_option("case", case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--level", level, "Level of the reference grids (overrides the case)")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   run->footer("Example: mtsflow run cases/sphere-in-box/case.toml");
   auto* info = app.add_subcommand("info",
                                   "Describe a mesh (.msh: element counts, markers, "
@@ -73,6 +80,7 @@ int main(int argc, char** argv) {
     spdlog::debug("mtsflow {} on {} thread(s)", MTSFLOW_VERSION, n);
     mtsflow::app::GlobalOptions options;
     if (!output.empty()) options.output = output;
+    if (!level.empty()) options.level = level;
     if (mesh->parsed()) return mtsflow::app::mesh_command(case_file, options);
     if (run->parsed()) return mtsflow::app::run_command(case_file, options);
     if (info->parsed()) {

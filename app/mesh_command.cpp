@@ -19,7 +19,8 @@ int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& op
   const std::filesystem::path mesh_folder = out / "mesh";
   spdlog::info("case '{}': meshing {} grid(s) into {}", c.name, c.grids.size(),
                mesh_folder.string());
-  const std::vector<PreparedGrid> grids = build_grids(c, mesh_folder);
+  const std::vector<PreparedGrid> grids =
+      build_grids(c, mesh_folder, {out / "cache", options.level});
   io::PvdSeries pvd(out / "mesh.pvd");
   for (std::size_t k = 0; k < grids.size(); ++k) {
     const auto files = write_grid_vtk(grids[k], mesh_folder / grids[k].grid.name);

@@ -47,7 +47,7 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
 
   std::vector<std::unique_ptr<RunModule>> modules;
   if (!c.grids.empty()) {
-    std::vector<PreparedGrid> grids = build_grids(c, out / "mesh");
+    std::vector<PreparedGrid> grids = build_grids(c, out / "mesh", {out / "cache", options.level});
     fmt::print("{}", grid_table(grids));
     modules.push_back(make_grid_module(std::move(grids), clock, out));
   }

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The main job on the default case from a fresh Debian 12 machine: installs what is missing,
-# builds the release preset and runs the default case. Results: cases/sphere-in-box/output/
+# builds the release preset and runs the default case. Results: cases/agard445-store/output/
 # (open solution.pvd in ParaView). Pass another case file as the first argument to run that one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-case_file=${1:-cases/sphere-in-box/case.toml}
+case_file=${1:-cases/agard445-store/case.toml}
 
 bash scripts/install-deps.sh
 cmake --preset release

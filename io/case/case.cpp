@@ -144,6 +144,8 @@ MeshSpec read_mesh(toml::node_view<const toml::node> m, const fs::path& folder) 
   s.centre_m = vec3(m["centre_m"].node()).value_or(s.centre_m);
   s.radius_inner_m = m["radius_inner_m"].value_or(s.radius_inner_m);
   s.radius_outer_m = m["radius_outer_m"].value_or(s.radius_outer_m);
+  s.reference_grid = m["reference_grid"].value_or(s.reference_grid);
+  s.level = m["level"].value_or(s.level);
   return s;
 }
 
@@ -181,6 +183,9 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
   if (const auto* grids = doc["grid"].as_array()) {
     for (const toml::node& g : *grids) c.grids.push_back(read_grid(*g.as_table(), folder));
   }
+  c.geometry.section_file =
+      (folder / doc["geometry"]["section_file"].value_or(std::string())).lexically_normal();
+  c.geometry.store_nose_m = vec3(doc["geometry"]["store_nose_m"].node()).value_or(Vec3{});
   if (const auto s = doc["structure"]; has.structure) {
     StructureSpec st;
     st.modes_file = (folder / s["modes_file"].value_or(std::string())).lexically_normal();

@@ -16,7 +16,7 @@
 
 namespace mtsflow::io {
 
-enum class MeshSource { file, structured_box, gmsh_box, gmsh_sphere_shell };
+enum class MeshSource { file, structured_box, gmsh_box, gmsh_sphere_shell, reference };
 
 /// How a component grid's mesh is made; only the members of the chosen source are meaningful.
 struct MeshSpec {
@@ -31,6 +31,9 @@ struct MeshSpec {
   Vec3 centre_m{0.0, 0.0, 0.0};                      ///< gmsh_sphere_shell
   double radius_inner_m = 0.5;                       ///< gmsh_sphere_shell
   double radius_outer_m = 1.0;                       ///< gmsh_sphere_shell
+  std::string reference_grid =
+      "background";              ///< reference: background, store, wing_alone, store_alone
+  std::string level = "coarse";  ///< reference: coarse, medium, fine
 };
 
 struct GridSpec {
@@ -63,6 +66,12 @@ struct RigidSpec {
   double gravity_m_per_s2 = 9.80665;
 };
 
+/// [geometry]: parameters of the reference case's geometry (docs/geometry.md).
+struct GeometrySpec {
+  std::filesystem::path section_file;  ///< resolved against the case folder
+  Vec3 store_nose_m{0.20, 0.381, -0.10};
+};
+
 struct Case {
   std::filesystem::path file;    ///< the case file, as given
   std::filesystem::path folder;  ///< absolute folder of the case file
@@ -74,6 +83,7 @@ struct Case {
   std::int64_t write_every_steps = 1;
   std::int64_t checkpoint_every_steps = 0;  ///< 0: only at the end
   std::vector<GridSpec> grids;
+  GeometrySpec geometry;
   std::optional<StructureSpec> structure;
   std::optional<RigidSpec> rigid;
 };

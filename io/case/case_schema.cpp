@@ -62,6 +62,12 @@ schema::Key make_case_schema() {
             .above(0.0).required().when("source", sphere),
         floating("radius_outer_m", "m", "Radius of the outer sphere (> radius_inner_m).")
             .above(0.0).required().when("source", sphere),
+        one_of("reference_grid", {"background", "store", "wing_alone", "store_alone"},
+               "Which grid of the reference case ([geometry], docs/geometry.md).")
+            .required().when("source", {"reference"}),
+        one_of("level", {"coarse", "medium", "fine"}, "Mesh level (about 5e4, 3e5, 1.5e6 "
+               "vertices for background + store); the command line's --level overrides it.")
+            .default_to("coarse").when("source", {"reference"}),
       }).required(),
       table("motion", "Prescribed motion of the grid.", {
         one_of("kind", names(motion_kind_names), "How the grid moves.").default_to("fixed"),
@@ -72,6 +78,13 @@ schema::Key make_case_schema() {
         float_array("centre_m", 3, "m", "Centre of rotation at t = 0; it moves with the grid.")
             .default_to(zero).when("kind", rigid),
       }),
+    }),
+    table("geometry", "The reference case's geometry (AGARD 445.6 wing and delta-wing store, "
+          "docs/geometry.md), used by grids with source = \"reference\".", {
+      string("section_file", "Wing section half-thickness table (CSV), relative to the case "
+             "file's folder.").default_to("../../data/agard445/naca65a004_half_thickness.csv"),
+      float_array("store_nose_m", 3, "m", "The store's nose in CFD axes (x aft, y span, z up).")
+          .default_to(std::vector<double>{0.20, 0.381, -0.10}),
     }),
     table("structure", "Modal structural dynamics of the carrier wing (paper section 2.3, "
           "docs/theory/structure.md). The run starts from the static deflection under "

@@ -13,11 +13,12 @@ namespace mtsflow::io {
 template <class E>
 using NamedValue = std::pair<std::string_view, E>;
 
-inline constexpr std::array<NamedValue<MeshSource>, 4> mesh_source_names{{
+inline constexpr std::array<NamedValue<MeshSource>, 5> mesh_source_names{{
     {"file", MeshSource::file},
     {"structured_box", MeshSource::structured_box},
     {"gmsh_box", MeshSource::gmsh_box},
     {"gmsh_sphere_shell", MeshSource::gmsh_sphere_shell},
+    {"reference", MeshSource::reference},
 }};
 
 inline constexpr std::array<NamedValue<mesh::BoxPattern>, 5> box_pattern_names{{

@@ -276,6 +276,36 @@ inertia_kg_m2 = [0.009, 0.122, 0.126, 0.0, 0.0, 0.5]
   EXPECT_NE(r.output.find("rigid.inertia_kg_m2"), std::string::npos) << r.output;
 }
 
+TEST(Cli, MeshesAReferenceGridAtTheLevelGivenAndCachesIt) {
+  const fs::path dir = scratch("reference");
+  const fs::path section =
+      fs::path(MTSFLOW_SOURCE_DIR) / "data" / "agard445" / "naca65a004_half_thickness.csv";
+  const fs::path f = write_case(dir, R"([case]
+name = "wing"
+[time]
+step_s = 0.01
+steps = 1
+[geometry]
+section_file = ")" + section.string() + R"("
+[[grid]]
+name = "wing"
+[grid.mesh]
+source = "reference"
+reference_grid = "wing_alone"
+level = "fine"
+)");
+  const Result first = mtsflow("mesh --level coarse " + f.string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("level coarse, generated"), std::string::npos) << first.output;
+  for (const char* marker : {"wing", "symmetry", "farfield"})
+    EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / (std::string("wing_") + marker + ".vtp")));
+  EXPECT_TRUE(fs::exists(dir / "output" / "mesh" / "attachment.csv"));
+  const Result second = mtsflow("mesh --level coarse " + f.string());
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_NE(second.output.find("level coarse, from the cache"), std::string::npos) << second.output;
+  EXPECT_EQ(mtsflow("mesh --level huge " + f.string()).code, 1);
+}
+
 TEST(Cli, RunThatCannotWriteExitsWithTwo) {
   const fs::path dir = scratch("unwritable");
   const fs::path f = write_case(dir, small_case);
