@@ -28,7 +28,8 @@ int local_edge(CellType type, int a, int b) {
 CellDual compute_cell_dual(CellType type, std::span<const Vec3> x) {
   const CellTopology& topo = topology(type);
   const EdgeTable& table = edge_tables[static_cast<int>(type)];
-  CellDual d{};
+  CellDual d;  // edge areas start at zero (Vec3); sub_tet_volume is filled up to sub_tet_count
+  d.volume.fill(0.0);
   Vec3 centre;
   for (int i = 0; i < topo.vertex_count; ++i) centre += x[i];
   centre *= 1.0 / topo.vertex_count;
