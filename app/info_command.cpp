@@ -29,7 +29,7 @@ int info_command(const std::filesystem::path& file, bool schema) {
   PreparedGrid g = prepare_grid(io::read_msh(file), file.string());
   g.grid.name = file.stem().string();
   fmt::print("{}", grid_table({g}));
-  fmt::print("{}", marker_table(g));
+  fmt::print("{}{}", volume_check(g), marker_table(g));
   const auto& q = g.quality;
   fmt::print(
       "quality: volume {:.4e} m^3 (min {:.3e}, max {:.3e}), skewness mean {:.3f} max {:.3f},"

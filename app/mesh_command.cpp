@@ -28,7 +28,8 @@ int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& op
   }
   pvd.write();
   fmt::print("{}", grid_table(grids));
-  for (const PreparedGrid& g : grids) fmt::print("{}:\n{}", g.grid.name, marker_table(g));
+  for (const PreparedGrid& g : grids)
+    fmt::print("{}:\n{}{}", g.grid.name, volume_check(g), marker_table(g));
   spdlog::info("wrote {}", pvd.path().string());
   return 0;
 }

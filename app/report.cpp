@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
+
 namespace mtsflow::app {
 
 std::string grid_table(const std::vector<PreparedGrid>& grids) {
@@ -20,6 +22,16 @@ std::string grid_table(const std::vector<PreparedGrid>& grids) {
         q.max_skewness, q.max_aspect_ratio, g.make_seconds, g.prepare_seconds);
   }
   return out;
+}
+
+std::string volume_check(const PreparedGrid& g) {
+  double dual = 0.0;
+  for (double v : g.dual.volume) dual += v;  // serial: same bits on any thread count
+  const double cells = g.quality.total_volume;
+  return fmt::format(
+      "  volume: cells {:.12e} m^3, dual {:.12e} m^3, relative difference {:.1e}; "
+      "closure error {:.1e}\n",
+      cells, dual, std::abs(dual - cells) / cells, mesh::max_closure_error(g.grid.mesh, g.dual));
 }
 
 std::string marker_table(const PreparedGrid& g) {
