@@ -14,6 +14,7 @@
 #include "engine/mesh/renumber.hpp"
 #include "engine/mesh/topology.hpp"
 #include "io/case/case.hpp"
+#include "io/geometry/geometry_spec.hpp"
 
 namespace mtsflow::app {
 
@@ -36,6 +37,9 @@ struct GridOptions {
   std::filesystem::path cache_folder;
   std::optional<std::string> level;
 };
+
+/// The reference case's geometry with the parameters of the case's [geometry] table.
+geometry::ReferenceGeometry reference_geometry(const io::Case& c);
 
 /// Makes the mesh of one grid spec of case c.
 mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const GridOptions& options);

@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include "app/run_module.hpp"
 #include "engine/rigid/attitude.hpp"
@@ -13,6 +15,10 @@
 #include "engine/rigid/integrator.hpp"
 #include "engine/rigid/invariants.hpp"
 #include "engine/rigid/mass_properties.hpp"
+#include "io/geometry/grids.hpp"
+#include "io/geometry/shapes.hpp"
+#include "io/vtk/pvd_series.hpp"
+#include "io/vtk/vtp_writer.hpp"
 
 namespace mtsflow::app {
 namespace {
@@ -43,16 +49,33 @@ rigid::RigidState initial_state(const io::RigidSpec& s) {
   return x;
 }
 
+/// The store's surface from the reference geometry's coarse store grid, and its centre of mass.
+std::pair<mesh::Mesh, Vec3> store_surface(const io::Case& c, const std::filesystem::path& cache) {
+  const geometry::ReferenceGeometry g = reference_geometry(c);
+  const geometry::CachedGrid grid =
+      geometry::cached_grid(geometry::GridKind::store, g, geometry::MeshLevel::coarse, cache);
+  return {geometry::extract_surface(grid.mesh, "store"),
+          geometry::store_placement(g.store).centre_of_mass_m};
+}
+
 class RigidModule final : public RunModule {
  public:
-  RigidModule(const io::RigidSpec& spec, const RunClock& clock, std::filesystem::path out)
-      : body_(make_body(spec)),
-        integrator_(body_, initial_state(spec)),
-        origin_cfd_(rigid::to_eigen(spec.position_m)),
+  RigidModule(const io::Case& c, const RunClock& clock, std::filesystem::path out)
+      : body_(make_body(*c.rigid)),
+        integrator_(body_, initial_state(*c.rigid)),
+        origin_cfd_(rigid::to_eigen(c.rigid->position_m)),
         clock_(clock),
-        out_(std::move(out)) {
-    spdlog::info("rigid body: {} kg, attitude as {}", spec.mass_kg,
-                 spec.quaternion ? "quaternion" : "Euler angles");
+        out_(std::move(out)),
+        pvd_(out_ / "store.pvd") {
+    spdlog::info("rigid body: {} kg, attitude as {}", c.rigid->mass_kg,
+                 c.rigid->quaternion ? "quaternion" : "Euler angles");
+    if (c.rigid->write_surface) {
+      auto [surface, centre] = store_surface(c, out_ / "cache");
+      surface_ = std::move(surface);
+      surface_centre_ = centre;
+      x0_.assign(surface_->points().begin(), surface_->points().end());
+      initial_rotation_ = rigid::body_to_earth(integrator_.state().attitude);
+    }
   }
 
   std::vector<io::Column> columns() const override {
@@ -84,6 +107,25 @@ class RigidModule final : public RunModule {
     })};
   }
 
+  /// The surface moved rigidly: x = c(t) + R_rel (x0 - c_geometry), with R_rel the body's
+  /// rotation since t = 0 in CFD axes (T R(t) R(0)^T T, T = diag(-1, 1, -1)).
+  void write_snapshot() override {
+    if (!surface_) return;
+    const rigid::RigidState& s = integrator_.state();
+    const Eigen::Matrix3d t = rigid::cfd_to_earth_rotation();
+    const Eigen::Matrix3d r =
+        t * rigid::body_to_earth(s.attitude) * initial_rotation_.transpose() * t;
+    const Eigen::Vector3d c = rigid::earth_point_to_cfd(s.position_m, origin_cfd_);
+    const Eigen::Vector3d c0 = rigid::to_eigen(surface_centre_);
+    for (std::size_t k = 0; k < x0_.size(); ++k)
+      surface_->point(static_cast<mesh::Index>(k)) =
+          rigid::to_vec3(c + r * (rigid::to_eigen(x0_[k]) - c0));
+    const auto file = out_ / "store" / fmt::format("store_{:06d}.vtp", clock_.step);
+    io::write_vtp(file, *surface_, 0, {});
+    pvd_.add(clock_.time_s, 0, file, "store");
+    pvd_.write();
+  }
+
   void checkpoint(io::CheckpointData& data) const override {
     const rigid::StateVector y = rigid::pack_state(integrator_.state());
     data.reals["rigid/state"] = {y.data(), y.data() + y.size()};
@@ -102,13 +144,18 @@ class RigidModule final : public RunModule {
   Eigen::Vector3d origin_cfd_;
   const RunClock& clock_;
   std::filesystem::path out_;
+  io::PvdSeries pvd_;
+  std::optional<mesh::Mesh> surface_;
+  Vec3 surface_centre_;
+  std::vector<Vec3> x0_;
+  Eigen::Matrix3d initial_rotation_ = Eigen::Matrix3d::Identity();
 };
 
 }  // namespace
 
-std::unique_ptr<RunModule> make_rigid_module(const io::RigidSpec& spec, const RunClock& clock,
+std::unique_ptr<RunModule> make_rigid_module(const io::Case& c, const RunClock& clock,
                                              const std::filesystem::path& out) {
-  return std::make_unique<RigidModule>(spec, clock, out);
+  return std::make_unique<RigidModule>(c, clock, out);
 }
 
 }  // namespace mtsflow::app

@@ -52,7 +52,7 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
     modules.push_back(make_grid_module(std::move(grids), clock, out));
   }
   if (c.structure) modules.push_back(make_structure_module(*c.structure, clock, out));
-  if (c.rigid) modules.push_back(make_rigid_module(*c.rigid, clock, out));
+  if (c.rigid) modules.push_back(make_rigid_module(c, clock, out));
 
   std::vector<io::Column> columns;
   for (const auto& m : modules)

@@ -45,7 +45,7 @@ std::unique_ptr<RunModule> make_grid_module(std::vector<PreparedGrid> grids, con
 std::unique_ptr<RunModule> make_structure_module(const io::StructureSpec& spec,
                                                  const RunClock& clock,
                                                  const std::filesystem::path& out);
-std::unique_ptr<RunModule> make_rigid_module(const io::RigidSpec& spec, const RunClock& clock,
+std::unique_ptr<RunModule> make_rigid_module(const io::Case& c, const RunClock& clock,
                                              const std::filesystem::path& out);
 
 /// Runs tools/plot_history.py; a missing Python or matplotlib is a warning, not a failure.

@@ -208,6 +208,7 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     rg.angular_velocity_rad_per_s = vec3(r["angular_velocity_rad_per_s"].node()).value_or(Vec3{});
     rg.euler_angles_deg = vec3(r["euler_angles_deg"].node()).value_or(Vec3{});
     rg.gravity_m_per_s2 = r["gravity_m_per_s2"].value_or(rg.gravity_m_per_s2);
+    rg.write_surface = r["write_surface"].value_or(false);
     c.rigid = rg;
   }
   return c;

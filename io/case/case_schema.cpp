@@ -121,6 +121,8 @@ schema::Key make_case_schema() {
                   "forward, y right, z down).").default_to(zero),
       floating("gravity_m_per_s2", "m/s^2", "Gravitational acceleration.").at_least(0.0)
           .default_to(9.80665),
+      boolean("write_surface", "Write the store's surface (the [geometry] store, coarse grid) "
+              "moving with the body to store.pvd at every output step.").default_to(false),
     }),
   });
   // clang-format on

@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <array>
@@ -258,6 +260,59 @@ euler_angles_deg = [10.0, -5.0, 3.0]
     EXPECT_NEAR(h.column("store.z")[k], -0.12 - 0.5 * 9.80665 * t * t, 1e-12);
     EXPECT_NEAR(h.column("store.x")[k], 0.5, 1e-12);
     EXPECT_NEAR(h.column("store.roll")[k], 10.0, 1e-9);
+  }
+}
+
+// The store's surface moves rigidly with the 6-DOF body: distances between its points are kept
+// and its points follow the centre of mass.
+TEST(Cli, StoreSurfaceMovesWithTheBody) {
+  const fs::path dir = scratch("store_surface");
+  const fs::path section =
+      fs::path(MTSFLOW_SOURCE_DIR) / "data" / "agard445" / "naca65a004_half_thickness.csv";
+  const fs::path f = write_case(dir, R"([case]
+name = "store"
+[time]
+step_s = 0.001
+steps = 200
+[output]
+write_every_steps = 200
+[geometry]
+section_file = ")" + section.string() + R"("
+[rigid]
+position_m = [0.5, 0.381, -0.1]
+inertia_kg_m2 = [0.009, 0.122, 0.126, 0.0, 0.0, 0.0]
+angular_velocity_rad_per_s = [3.0, 0.0, 0.0]
+write_surface = true
+)");
+  const Result r = mtsflow("run " + f.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto read = [](const fs::path& file) {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkPolyData> p = reader->GetOutput();
+    return p;
+  };
+  const auto first = read(dir / "output" / "store" / "store_000000.vtp");
+  const auto last = read(dir / "output" / "store" / "store_000200.vtp");
+  ASSERT_GT(first->GetNumberOfPoints(), 100);
+  ASSERT_EQ(first->GetNumberOfPoints(), last->GetNumberOfPoints());
+  const auto h = mtsflow::io::read_history((dir / "output" / "history.h5").string());
+  const double dz = h.column("store.z").back() - h.column("store.z").front();
+  // Translation is integrated in the spinning body axes: a second-order error, 4e-7 m here.
+  EXPECT_NEAR(dz, -0.5 * 9.80665 * 0.2 * 0.2, 1e-6);
+  const vtkIdType n = first->GetNumberOfPoints();
+  for (vtkIdType a = 0; a < n; a += n / 7) {
+    double p0[3], p1[3], q0[3], q1[3];
+    first->GetPoint(a, p0);
+    first->GetPoint((a + n / 2) % n, p1);
+    last->GetPoint(a, q0);
+    last->GetPoint((a + n / 2) % n, q1);
+    const double d0 = std::hypot(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
+    const double d1 = std::hypot(q1[0] - q0[0], q1[1] - q0[1], q1[2] - q0[2]);
+    EXPECT_NEAR(d1, d0, 1e-12);
+    // Rolling about the principal body axis x (through the centre of mass) keeps every x.
+    EXPECT_NEAR(q0[0], p0[0], 1e-9);
   }
 }
 
