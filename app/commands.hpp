@@ -15,5 +15,11 @@ struct GlobalOptions {
 int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& options);
 int run_command(const std::filesystem::path& case_file, const GlobalOptions& options);
 int info_command(const std::filesystem::path& file, bool schema);
+int rom_signal_command(const std::filesystem::path& case_file, const GlobalOptions& options);
+int rom_train_command(const std::filesystem::path& case_file, const GlobalOptions& options);
+int rom_check_command(const std::filesystem::path& rom_file, const std::filesystem::path& samples,
+                      const GlobalOptions& options);
+int rom_flutter_command(const std::filesystem::path& rom_file,
+                        const std::filesystem::path& case_file, const GlobalOptions& options);
 
 }  // namespace mtsflow::app

@@ -18,6 +18,7 @@ constexpr const char* footer = R"(Examples:
   mtsflow mesh cases/sphere-in-box/case.toml      generate, check and write the case's grids
   mtsflow run cases/sphere-in-box/case.toml       run the case (moving grids, history, ParaView)
   mtsflow info output/mesh/background.msh         element counts, markers and quality of a mesh
+  mtsflow rom signal cases/agard445-rom/case.toml  the ROM's training signal (then rom train)
   mtsflow --threads 2 --output /tmp/out run CASE  two threads, results in /tmp/out
 Exit codes: 0 success, 1 bad input (case file, mesh), 2 the run failed (divergence, I/O error).
 Case-file reference: docs/case-format.md, or `mtsflow info --schema`.)";
@@ -65,6 +66,40 @@ int main(int argc, char** argv) {
   info->add_flag("--schema", schema, "Print the case-file reference (Markdown)");
   info->footer("Examples: mtsflow info mesh.msh | mtsflow info --schema");
 
+  std::string rom_file, samples_file;
+  auto* rom = app.add_subcommand("rom",
+                                 "ARX reduced-order model of the generalized aerodynamic "
+                                 "forces: training signal, identification, check, flutter");
+  rom->require_subcommand(1);
+  auto* rom_signal = rom->add_subcommand(
+      "signal", "Write the 3211 training and free-vibration verifying signals and spectra");
+  rom_signal->add_option("case", case_file, "Case file with [rom]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* rom_train = rom->add_subcommand(
+      "train", "Identify the ARX model from sample files (order search), write the ROM file");
+  rom_train->add_option("case", case_file, "Case file with [rom]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* rom_check = rom->add_subcommand(
+      "check", "Prediction error of a ROM against a sample file (.h5 or .csv), with a plot");
+  rom_check->add_option("rom", rom_file, "ROM file (.h5)")->required()->check(CLI::ExistingFile);
+  rom_check->add_option("samples", samples_file, "Sample file (.h5 or .csv)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* rom_flutter = rom->add_subcommand(
+      "flutter", "Damping and frequency versus dynamic pressure of structure + ROM, flutter point");
+  rom_flutter->add_option("rom", rom_file, "ROM file (.h5)")->required()->check(CLI::ExistingFile);
+  rom_flutter->add_option("case", case_file, "Case file with [structure] and [rom]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  rom->footer(
+      "Examples: mtsflow rom signal cases/agard445-rom/case.toml\n"
+      "          mtsflow rom train cases/agard445-rom/case.toml\n"
+      "          mtsflow rom check output/rom/rom.h5 output/rom/verifying_samples.h5\n"
+      "          mtsflow rom flutter output/rom/rom.h5 cases/agard445-rom/case.toml\n"
+      "Sample-file format and the ROM file: docs/theory/rom.md");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,6 +118,12 @@ int main(int argc, char** argv) {
     if (!level.empty()) options.level = level;
     if (mesh->parsed()) return mtsflow::app::mesh_command(case_file, options);
     if (run->parsed()) return mtsflow::app::run_command(case_file, options);
+    if (rom_signal->parsed()) return mtsflow::app::rom_signal_command(case_file, options);
+    if (rom_train->parsed()) return mtsflow::app::rom_train_command(case_file, options);
+    if (rom_check->parsed())
+      return mtsflow::app::rom_check_command(rom_file, samples_file, options);
+    if (rom_flutter->parsed())
+      return mtsflow::app::rom_flutter_command(rom_file, case_file, options);
     if (info->parsed()) {
       if (!schema && info_file.empty()) throw mtsflow::InputError("info: give a FILE or --schema");
       return mtsflow::app::info_command(info_file, schema);

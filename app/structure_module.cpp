@@ -4,13 +4,13 @@
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
+#include "app/modal.hpp"
 #include "app/run_module.hpp"
 #include "engine/structure/agard445.hpp"
 #include "engine/structure/modal_model.hpp"
 #include "engine/structure/silms.hpp"
 #include "engine/structure/static_deflection.hpp"
 #include "engine/structure/surface_modes.hpp"
-#include "io/modes/modes_csv.hpp"
 #include "io/vtk/pvd_series.hpp"
 #include "io/vtk/vtp_writer.hpp"
 
@@ -36,20 +36,6 @@ mesh::Mesh wing_surface() {
           "wing", std::array<mesh::Index, 4>{a, a + 1, a + 1 + chord_points, a + chord_points});
     }
   return m;
-}
-
-structure::ModalModel load_model(const io::StructureSpec& s) {
-  const structure::ModeShapes shapes = io::read_modes_csv(s.modes_file, s.mode_count);
-  structure::ModalKeys keys;
-  keys.stiffness = "structure.generalized_stiffness";
-  keys.modes = "structure.modes_file";
-  structure::ModalModel model =
-      structure::make_modal_model(shapes, s.generalized_stiffness, s.mode_count, keys);
-  if (s.damping_ratio > 0) {
-    const std::vector<double> zeta(static_cast<std::size_t>(s.mode_count), s.damping_ratio);
-    model.damping = structure::modal_damping(model, zeta, "structure.damping_ratio");
-  }
-  return model;
 }
 
 class StructureModule final : public RunModule {

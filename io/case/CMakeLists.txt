@@ -6,6 +6,7 @@ add_library(mtsflow_io_case
   schema_markdown.cpp
   case_schema.cpp
   case.cpp
+  case_rom.cpp
 )
 target_link_libraries(mtsflow_io_case PUBLIC mtsflow_engine tomlplusplus::tomlplusplus
                       PRIVATE mtsflow_options)

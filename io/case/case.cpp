@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/core/error.hpp"
+#include "io/case/case_rom.hpp"
 #include "io/case/case_schema.hpp"
 #include "io/case/schema.hpp"
 
@@ -164,7 +165,7 @@ GridSpec read_grid(const toml::table& g, const fs::path& folder) {
 
 /// `has` tells which optional modules the file itself holds (apply_defaults creates every table).
 struct Present {
-  bool structure = false, rigid = false;
+  bool structure = false, rigid = false, rom = false, reference_model = false;
 };
 
 Case read_case(const toml::table& doc, const fs::path& file, const fs::path& folder, Present has) {
@@ -211,6 +212,7 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     rg.write_surface = r["write_surface"].value_or(false);
     c.rigid = rg;
   }
+  if (has.rom) c.rom = read_rom_spec(*doc["rom"].as_table(), folder, has.reference_model);
   return c;
 }
 
@@ -244,11 +246,15 @@ Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {
   schema::validate(case_schema(), doc, problems);
   check_grids(doc, folder, problems);
   check_structure(doc, folder, problems);
-  if (!doc.contains("grid") && !doc.contains("structure") && !doc.contains("rigid"))
+  check_rom(doc, folder, problems);
+  if (!doc.contains("grid") && !doc.contains("structure") && !doc.contains("rigid") &&
+      !doc.contains("rom"))
     problems.add(schema::position(doc.source()),
-                 "expected at least one of [[grid]], [structure] or [rigid], found none");
+                 "expected at least one of [[grid]], [structure], [rigid] or [rom], found none");
   problems.throw_if_any(file);
-  const Present has{doc.contains("structure"), doc.contains("rigid")};
+  const auto* rom = doc.get_as<toml::table>("rom");
+  const Present has{doc.contains("structure"), doc.contains("rigid"), rom != nullptr,
+                    rom && rom->contains("reference_model")};
   schema::apply_defaults(case_schema(), doc);
   return read_case(doc, file_for_messages, folder, has);
 }

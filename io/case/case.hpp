@@ -73,6 +73,45 @@ struct GeometrySpec {
   Vec3 store_nose_m{0.20, 0.381, -0.10};
 };
 
+/// [rom]: the ARX reduced-order model (docs/theory/rom.md); read by `mtsflow rom`.
+struct RomSpec {
+  double time_step_s = 1e-4;
+  double mach = 0.0;
+  double angle_of_attack_deg = 0.0;
+  double dynamic_pressure_pa = 0.0;
+  double density_kg_m3 = 0.0;
+  std::filesystem::path rom_file;  ///< resolved against the output folder by the command line
+  struct Signal {
+    double max_frequency_hz = 200.0;
+    double amplitude = 1e-3;
+    std::vector<double> amplitude_ratios{1.0, 0.1, 0.01, 0.001};
+    double gap_units = 7.0;
+    double lead_units = 1.0;
+    std::int64_t verifying_steps = 3000;
+    double verifying_amplitude_fraction = 0.5;
+  } signal;
+  struct Training {
+    std::filesystem::path training_samples;   ///< resolved against the case folder; empty: default
+    std::filesystem::path verifying_samples;  ///< as above
+    int na_max = 4, nb_max = 4;
+    double tikhonov = 0.0;
+    bool static_term = true;
+  } training;
+  struct Flutter {
+    double q_min_pa = 0.0, q_max_pa = 2e4;
+    int scan_points = 200;
+    double semi_chord_m = 0.2794;
+    int torsion_mode = 2;     ///< 1-based
+    double mass_ratio = 0.0;  ///< 0: no speed index
+  } flutter;
+  struct ReferenceModel {
+    std::vector<double> lag_rates_per_s, steady_gain, lag_gain, static_force;
+  };
+  std::optional<ReferenceModel> reference_model;
+
+  int mode_count() const { return static_cast<int>(signal.amplitude_ratios.size()); }
+};
+
 struct Case {
   std::filesystem::path file;    ///< the case file, as given
   std::filesystem::path folder;  ///< absolute folder of the case file
@@ -87,6 +126,7 @@ struct Case {
   GeometrySpec geometry;
   std::optional<StructureSpec> structure;
   std::optional<RigidSpec> rigid;
+  std::optional<RomSpec> rom;
 };
 
 /// Reads and checks a case file; throws InputError listing every problem found.

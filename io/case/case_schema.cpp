@@ -124,6 +124,80 @@ schema::Key make_case_schema() {
       boolean("write_surface", "Write the store's surface (the [geometry] store, coarse grid) "
               "moving with the body to store.pvd at every output step.").default_to(false),
     }),
+    table("rom", "ARX reduced-order model of the generalized aerodynamic forces (paper section "
+          "2.5, docs/theory/rom.md), used by `mtsflow rom`: training signal, identification, "
+          "flutter. The mode count is the length of `signal.amplitude_ratios` and must equal "
+          "[structure].mode_count.", {
+      floating("time_step_s", "s", "ROM step ts of the samples (the structure's sub-step).")
+          .above(0.0).required(),
+      floating("mach", "", "Mach number of the training flight condition.").at_least(0.0)
+          .required(),
+      floating("angle_of_attack_deg", "deg", "Angle of attack of the training condition.")
+          .default_to(0.0),
+      floating("dynamic_pressure_pa", "Pa", "Dynamic pressure q of the training condition; "
+               "the ROM's forces scale with q / q_train.").above(0.0).required(),
+      floating("density_kg_m3", "kg/m^3", "Air density of the training condition.").above(0.0)
+          .required(),
+      string("rom_file", "Where `rom train` writes the ROM, relative to the output folder.")
+          .not_empty().default_to("rom/rom.h5"),
+      table("signal", "The 3211 training signal and the free-vibration verifying signal.", {
+        floating("max_frequency_hz", "Hz", "Upper end of the band the training signal covers "
+                 "(unit pulse width 1 / (2 f)).").above(0.0).default_to(200.0),
+        floating("amplitude", "kg^0.5", "Amplitude of the first mode's pulses.").above(0.0)
+            .default_to(1e-3),
+        float_array("amplitude_ratios", 0, "", "Amplitude of each mode relative to the first "
+                    "(paper: 1 : 0.1 : 0.01 : 0.001); one per mode.").above(0.0)
+            .at_least_count(1).default_to(std::vector<double>{1.0, 0.1, 0.01, 0.001}),
+        floating("gap_units", "", "Quiet time after each mode's pulse train, in pulse units.")
+            .at_least(0.0).default_to(7.0),
+        floating("lead_units", "", "Rest before the first pulse, in pulse units.").at_least(0.0)
+            .default_to(1.0),
+        integer("verifying_steps", "", "Length of the free-vibration verifying signal in ROM "
+                "steps.").at_least(2).default_to(std::int64_t{3000}),
+        floating("verifying_amplitude_fraction", "", "Free-vibration amplitude of each mode as "
+                 "a fraction of its training amplitude.").above(0.0).default_to(0.5),
+      }),
+      table("training", "Identification (Eq. 10) and order search.", {
+        string("training_samples", "Training sample file (.h5 or .csv, docs/theory/rom.md), "
+               "relative to the case folder; empty: the one `rom signal` writes with "
+               "[rom.reference_model].").default_to(""),
+        string("verifying_samples", "Verifying sample file, as above.").default_to(""),
+        integer("na_max", "", "Largest output order na searched.").in_range(1, 32)
+            .default_to(std::int64_t{4}),
+        integer("nb_max", "", "Largest input order nb searched.").in_range(1, 32)
+            .default_to(std::int64_t{4}),
+        floating("tikhonov", "", "Tikhonov regularisation on the column-scaled coefficients.")
+            .at_least(0.0).default_to(0.0),
+        boolean("static_term", "Identify the static force f_a0.").default_to(true),
+      }),
+      table("flutter", "Flutter analysis of structure + ROM versus dynamic pressure.", {
+        floating("q_min_pa", "Pa", "Lower end of the dynamic-pressure scan.").at_least(0.0)
+            .default_to(0.0),
+        floating("q_max_pa", "Pa", "Upper end of the scan (> q_min_pa).").above(0.0)
+            .default_to(2e4),
+        integer("scan_points", "", "Points of the uniform scan.").in_range(2, 100000)
+            .default_to(std::int64_t{200}),
+        floating("semi_chord_m", "m", "Reference semi-chord b_s of the flutter speed index "
+                 "(AGARD 445.6: root semi-chord 0.2794 m).").above(0.0).default_to(0.2794),
+        integer("torsion_mode", "", "Mode whose frequency is omega_alpha (AGARD 445.6: the "
+                "first torsion, mode 2).").at_least(1).default_to(std::int64_t{2}),
+        floating("mass_ratio", "", "Mass ratio mu of the flutter speed index V / (b_s omega_alpha "
+                 "sqrt(mu)) at the training density (Yates' tables give it per test point); 0: "
+                 "the index is not reported.").at_least(0.0).default_to(0.0),
+      }),
+      table("reference_model", "A known linear aerodynamic model that stands in for CFD "
+            "(docs/theory/rom.md): x' = -beta x + xi, f_a = q (A_0 xi + A_1 x) + f_a0. With it, "
+            "`rom signal` also writes the forces of both signals.", {
+        float_array("lag_rates_per_s", 0, "1/s", "Lag rates beta, one per mode.").above(0.0)
+            .required(),
+        float_array("steady_gain", 0, "1/Pa", "A_0 per unit dynamic pressure, modes x modes, "
+                    "row-major.").required(),
+        float_array("lag_gain", 0, "1/Pa", "A_1 per unit dynamic pressure, row-major.")
+            .required(),
+        float_array("static_force", 0, "N m kg^-0.5", "f_a0, one per mode (empty: zero).")
+            .default_to(std::vector<double>{}),
+      }),
+    }),
   });
   // clang-format on
 }

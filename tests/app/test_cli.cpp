@@ -17,6 +17,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "engine/mesh/box_mesh.hpp"
 #include "io/gmsh/gmsh_write.hpp"
 #include "io/hdf5/history.hpp"
@@ -24,28 +25,9 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result mtsflow(const std::string& args) {
-  const std::string cmd = std::string(MTSFLOW_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(MTSFLOW_TEST_TMP) / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using mtsflow::test::mtsflow;
+using mtsflow::test::Result;
+using mtsflow::test::scratch;
 
 // The value of XML attribute `name` of the element starting at `at`.
 std::string attribute(const std::string& xml, std::size_t at, const std::string& name) {

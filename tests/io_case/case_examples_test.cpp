@@ -36,6 +36,23 @@ TEST(CaseFileExamples, SphereInBoxParses) {
   EXPECT_EQ(c.grids[1].rigid.velocity_m_per_s, (Vec3{0, 0, -1}));
 }
 
+TEST(CaseFileExamples, AgardRomParses) {
+  const Case c = load_case(source_dir + "/cases/agard445-rom/case.toml");
+  ASSERT_TRUE(c.rom.has_value());
+  ASSERT_TRUE(c.structure.has_value());
+  EXPECT_EQ(c.rom->mode_count(), 4);
+  EXPECT_EQ(c.rom->mach, 0.96);
+  EXPECT_EQ(c.rom->training.na_max, 4);
+  EXPECT_EQ(c.rom->flutter.scan_points, 121);
+  EXPECT_EQ(c.rom->flutter.torsion_mode, 2);
+  ASSERT_TRUE(c.rom->reference_model.has_value());
+  EXPECT_EQ(c.rom->reference_model->steady_gain.size(), 16u);
+  EXPECT_EQ(c.rom->reference_model->lag_gain[15], 400.0);
+  EXPECT_TRUE(c.rom->reference_model->static_force.empty());
+  EXPECT_TRUE(c.rom->training.training_samples.empty());
+  EXPECT_EQ(c.rom->rom_file, "rom/rom.h5");
+}
+
 TEST(CaseSchemaMarkdown, DocsMatchTheSchema) {
   const std::string path = source_dir + "/docs/case-format.md";
   std::ifstream in(path, std::ios::binary);

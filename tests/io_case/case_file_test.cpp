@@ -201,7 +201,8 @@ TEST(CaseFileErrors, MissingRequiredKey) {
 TEST(CaseFileErrors, MissingRequiredTableAndAnythingToRun) {
   const std::string m = error_of("[case]\nname = \"x\"\n");
   expect_contains(m, "key 'time' is missing: expected a table (required)");
-  expect_contains(m, "expected at least one of [[grid]], [structure] or [rigid], found none");
+  expect_contains(m,
+                  "expected at least one of [[grid]], [structure], [rigid] or [rom], found none");
 }
 
 TEST(CaseFileErrors, DuplicateGridName) {
