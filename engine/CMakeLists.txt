@@ -9,6 +9,7 @@ add_library(mtsflow_engine
   mesh/quality.cpp
   mesh/renumber.cpp
   mesh/topology.cpp
+  mesh/vertex_graph.cpp
 )
 target_include_directories(mtsflow_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtsflow_engine PUBLIC TBB::tbb PRIVATE mtsflow_options)

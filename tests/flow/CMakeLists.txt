@@ -1,5 +1,6 @@
 # engine/flow: gas and states (Eq. 1-3), flux schemes, flux Jacobians, limiters, boundary states.
 mtsflow_add_test(test_flow
   SOURCES test_gas.cpp test_flux_properties.cpp test_flux_schemes.cpp test_flux_jacobian.cpp
-          test_limiter.cpp test_boundary_state.cpp
+          test_limiter.cpp test_boundary_state.cpp test_flow_solver.cpp test_gradient.cpp
+          test_limiter_field.cpp
   LIBS mtsflow_flow)

@@ -1,0 +1,56 @@
+#pragma once
+// What the flow solver needs of one component grid: the median dual (edges with area vectors,
+// volumes, boundary area vectors per marker), the edge colouring of the residual's edge loop, the
+// vertex graph and vertex colouring of the LU-SGS sweeps, the boundary kind of each marker, and
+// the grid's motion (ALE face speeds; empty on a fixed grid).
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/mesh/colouring.hpp"
+#include "engine/mesh/median_dual.hpp"
+#include "engine/mesh/vertex_graph.hpp"
+
+namespace mtsflow::flow {
+
+enum class BoundaryKind { farfield, slip_wall, symmetry, interface };
+
+std::string_view boundary_kind_name(BoundaryKind kind);
+
+struct FlowGeometry {
+  std::span<const Vec3> points;
+  const mesh::MedianDual* dual = nullptr;
+  mesh::EdgeColouring edge_colours;
+  mesh::VertexGraph graph;
+  mesh::VertexColouring vertex_colours;
+  std::vector<BoundaryKind> marker_kind;  ///< one per dual->boundary entry
+  /// ALE: face speed s = (grid velocity) . S of each edge's dual face and of each boundary
+  /// vertex's share of each marker, and the velocity of each vertex (walls move with it). Empty:
+  /// the grid is fixed.
+  std::vector<double> edge_face_speed;
+  std::vector<std::vector<double>> boundary_face_speed;
+  std::vector<Vec3> vertex_velocity;
+
+  mesh::Index vertex_count() const { return static_cast<mesh::Index>(dual->volume.size()); }
+  bool moving() const { return !edge_face_speed.empty(); }
+};
+
+/// Builds the colourings and graph for `dual` (which must outlive the result) and assigns each
+/// marker its kind from `kind_of_marker(name)`.
+template <class KindOf>
+FlowGeometry make_flow_geometry(std::span<const Vec3> points, const mesh::MedianDual& dual,
+                                KindOf&& kind_of_marker) {
+  FlowGeometry g;
+  g.points = points;
+  g.dual = &dual;
+  const auto n = static_cast<mesh::Index>(dual.volume.size());
+  g.edge_colours = mesh::colour_edges(dual.edges, n);
+  g.graph = mesh::vertex_graph(dual.edges, n);
+  g.vertex_colours = mesh::colour_vertices(g.graph);
+  for (const mesh::BoundaryMetrics& b : dual.boundary)
+    g.marker_kind.push_back(kind_of_marker(b.marker));
+  return g;
+}
+
+}  // namespace mtsflow::flow

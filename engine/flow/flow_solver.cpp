@@ -1,0 +1,160 @@
+#include "engine/flow/flow_solver.hpp"
+
+#include <fmt/core.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cmath>
+#include <limits>
+
+#include "engine/core/deterministic_sum.hpp"
+#include "engine/core/error.hpp"
+#include "engine/flow/lusgs.hpp"
+
+namespace mtsflow::flow {
+
+namespace {
+
+constexpr std::size_t grain = 4096;
+
+template <class Body>
+void for_vertices(std::size_t n, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v != r.end(); ++v) body(v);
+                    });
+}
+
+bool physical(const State5& w) {
+  return std::isfinite(w[0]) && std::isfinite(w[1]) && std::isfinite(w[2]) && std::isfinite(w[3]) &&
+         std::isfinite(w[4]) && w[0] > 0.0 && w[4] > 0.0;
+}
+
+}  // namespace
+
+FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim& freestream,
+                       const SolverOptions& options)
+    : gas_(gas), geometry_(&geometry), freestream_(freestream), options_(options) {
+  const auto n = static_cast<std::size_t>(geometry.vertex_count());
+  u_.resize(n);
+  w_.resize(n);
+  r_.resize(n);
+  du_.resize(n);
+  dstar_.resize(n);
+  spectral_sum_.resize(n);
+  diagonal_.resize(n);
+  edge_spectral_.resize(static_cast<std::size_t>(geometry.dual->edges.size()));
+  if (options.second_order) {
+    gradient_.emplace(geometry.graph, *geometry.dual, geometry.points, options.gradient);
+    limiter_.emplace(geometry.graph, *geometry.dual, geometry.points, options.limiter);
+    grad_.resize(n);
+    phi_.resize(n);
+  }
+  initialise(freestream);
+}
+
+void FlowSolver::initialise(const Prim& w) {
+  const State5 u = to_array(to_cons(gas_, w));
+  std::fill(u_.begin(), u_.end(), u);
+  primitives();
+}
+
+void FlowSolver::set_primitive(std::span<const State5> w) {
+  for_vertices(u_.size(),
+               [&](std::size_t v) { u_[v] = to_array(to_cons(gas_, prim_from_array(w[v]))); });
+  primitives();
+}
+
+void FlowSolver::primitives() {
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  const std::size_t bad = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, u_.size(), grain), none,
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t first) {
+        for (std::size_t v = r.begin(); v != r.end(); ++v) {
+          w_[v] = to_array(to_prim(gas_, cons_from_array(u_[v])));
+          if (!physical(w_[v])) first = std::min(first, v);
+        }
+        return first;
+      },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
+  if (bad != none) {
+    const Vec3& x = geometry_->points[bad];
+    const State5& w = w_[bad];
+    throw RunError(
+        fmt::format("non-physical flow state at vertex {} (x = {:.6g}, {:.6g}, {:.6g} "
+                    "m): density {:.6g} kg/m^3, pressure {:.6g} Pa, velocity ({:.6g}, "
+                    "{:.6g}, {:.6g}) m/s",
+                    bad, x.x, x.y, x.z, w[0], w[4], w[1], w[2], w[3]));
+  }
+}
+
+ResidualInput FlowSolver::residual_input() const {
+  if (!gradient_) return {w_, {}, {}, freestream_};
+  return {w_, grad_, phi_, freestream_};
+}
+
+void FlowSolver::gradients() {
+  if (gradient_) gradient_->compute(w_, grad_);
+}
+
+void FlowSolver::limiters() {
+  if (limiter_) limiter_->compute(w_, grad_, phi_);
+}
+
+ResidualOutput FlowSolver::residual_output() {
+  return {r_, spectral_sum_, edge_spectral_};
+}
+
+void FlowSolver::edge_fluxes() {
+  clear_residual(residual_output());
+  add_edge_fluxes(gas_, options_.residual, *geometry_, residual_input(), residual_output());
+}
+
+void FlowSolver::boundary_fluxes() {
+  add_boundary_fluxes(gas_, options_.residual, *geometry_, residual_input(), residual_output());
+}
+
+void FlowSolver::time_step() {
+  const double factor = 1.0 / options_.cfl + 0.5 * options_.omega;
+  for_vertices(diagonal_.size(), [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+}
+
+void FlowSolver::sweep_forward() {
+  lusgs_forward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_);
+}
+
+void FlowSolver::sweep_backward() {
+  lusgs_backward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_,
+                 du_);
+}
+
+void FlowSolver::update() {
+  for_vertices(u_.size(), [&](std::size_t v) {
+    for (std::size_t q = 0; q < 5; ++q) u_[v][q] += du_[v][q];
+  });
+}
+
+double FlowSolver::residual_norm() const {
+  const std::vector<double>& volume = geometry_->dual->volume;
+  const double sum = deterministic_sum(r_.size(), [&](std::size_t v) {
+    const double x = r_[v][0] / volume[v];
+    return x * x;
+  });
+  return std::sqrt(sum / static_cast<double>(r_.size()));
+}
+
+double FlowSolver::iterate() {
+  gradients();
+  limiters();
+  edge_fluxes();
+  boundary_fluxes();
+  const double norm = residual_norm();
+  time_step();
+  sweep_forward();
+  sweep_backward();
+  update();
+  primitives();
+  return norm;
+}
+
+}  // namespace mtsflow::flow

@@ -1,0 +1,31 @@
+#include "graph/pseudo_time_graph.hpp"
+
+namespace mtsflow::graph {
+
+PseudoTimeGraph::PseudoTimeGraph(std::vector<Grid> grids)
+    : grids_(std::move(grids)), norms_(grids_.size(), 0.0) {
+  for (std::size_t g = 0; g < grids_.size(); ++g) {
+    flow::FlowSolver* s = grids_[g].solver;
+    const std::string p = grids_[g].name + ".";
+    StageGraph::StageId last = graph_.add(p + "gradients", [s] { s->gradients(); });
+    const auto then = [&](const std::string& name, StageGraph::Body body) {
+      last = graph_.add(p + name, std::move(body), {last});
+    };
+    then("limiters", [s] { s->limiters(); });
+    then("edge_fluxes", [s] { s->edge_fluxes(); });
+    then("boundary_fluxes", [s] { s->boundary_fluxes(); });
+    then("residual_norm", [this, s, g] { norms_[g] = s->residual_norm(); });
+    then("time_step", [s] { s->time_step(); });
+    then("lusgs_forward", [s] { s->sweep_forward(); });
+    then("lusgs_backward", [s] { s->sweep_backward(); });
+    then("update", [s] { s->update(); });
+    then("primitives", [s] { s->primitives(); });
+  }
+}
+
+const std::vector<double>& PseudoTimeGraph::run() {
+  graph_.run();
+  return norms_;
+}
+
+}  // namespace mtsflow::graph

@@ -1,0 +1,37 @@
+#pragma once
+// The pseudo-time iteration of the flow solver as a oneTBB flow graph, built once and replayed
+// every iteration (architecture pattern 7): per component grid a chain of timed stages
+//   gradients -> limiters -> edge_fluxes -> boundary_fluxes -> residual_norm -> time_step ->
+//   lusgs_forward -> lusgs_backward -> update -> primitives,
+// the grids' chains independent branches that run concurrently. Each stage is coarse (a loop
+// over a whole grid, parallel inside), and the iteration's result is bitwise that of
+// FlowSolver::iterate.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/flow/flow_solver.hpp"
+#include "graph/stage_graph.hpp"
+
+namespace mtsflow::graph {
+
+class PseudoTimeGraph {
+ public:
+  struct Grid {
+    std::string name;
+    flow::FlowSolver* solver;
+  };
+  explicit PseudoTimeGraph(std::vector<Grid> grids);
+
+  /// One pseudo-time iteration of every grid; the residual norm of each grid (as iterate()).
+  const std::vector<double>& run();
+
+  const StageGraph& stages() const { return graph_; }
+
+ private:
+  std::vector<Grid> grids_;
+  std::vector<double> norms_;
+  StageGraph graph_{"pseudo_time"};
+};
+
+}  // namespace mtsflow::graph
