@@ -10,6 +10,7 @@ namespace mtsflow::app {
 struct GlobalOptions {
   std::optional<std::filesystem::path> output;  ///< --output, overrides the case's directory
   std::optional<std::string> level;  ///< --level of `mesh` and `run`: reference grids' level
+  std::filesystem::path dump_graph;  ///< --dump-graph of `run`: where the graph's DOT goes
 };
 
 int mesh_command(const std::filesystem::path& case_file, const GlobalOptions& options);

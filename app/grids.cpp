@@ -72,6 +72,7 @@ mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const Gri
       s.radius_inner_m = m.radius_inner_m;
       s.radius_outer_m = m.radius_outer_m;
       s.size_m = m.size_m;
+      s.size_wall_m = m.size_wall_m;
       return io::generate_gmsh_sphere_shell(s, msh_out);
     }
   }

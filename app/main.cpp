@@ -58,7 +58,12 @@ int main(int argc, char** argv) {
   run->add_option("case", case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--level", level, "Level of the reference grids (overrides the case)")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
-  run->footer("Example: mtsflow run cases/sphere-in-box/case.toml");
+  std::string dump_graph;
+  run->add_option("--dump-graph", dump_graph,
+                  "Write the step (or pseudo-time) graph as Graphviz DOT to this file");
+  run->footer(
+      "Examples: mtsflow run cases/sphere-in-box/case.toml\n"
+      "          mtsflow run cases/agard445-wing-steady/case.toml --dump-graph graph.dot");
   auto* info = app.add_subcommand("info",
                                   "Describe a mesh (.msh: element counts, markers, "
                                   "quality, dual) or a case file (.toml)");
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     mtsflow::app::GlobalOptions options;
     if (!output.empty()) options.output = output;
     if (!level.empty()) options.level = level;
+    options.dump_graph = dump_graph;
     if (mesh->parsed()) return mtsflow::app::mesh_command(case_file, options);
     if (run->parsed()) return mtsflow::app::run_command(case_file, options);
     if (rom_signal->parsed()) return mtsflow::app::rom_signal_command(case_file, options);

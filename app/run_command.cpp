@@ -8,10 +8,12 @@
 #include <fstream>
 
 #include "app/commands.hpp"
+#include "app/flow_run.hpp"
 #include "app/grids.hpp"
 #include "app/progress.hpp"
 #include "app/report.hpp"
 #include "app/run_module.hpp"
+#include "engine/core/error.hpp"
 #include "io/case/case.hpp"
 #include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/history.hpp"
@@ -46,6 +48,15 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
   RunClock clock{0, 0.0, c.step_s};
 
   std::vector<std::unique_ptr<RunModule>> modules;
+  if (c.flow) {
+    if (c.structure || c.rigid)
+      throw InputError(c.file.string() +
+                       ": a steady [flow] runs alone (without [structure] "
+                       "or [rigid]); the coupled schedule comes later");
+    std::vector<PreparedGrid> grids = build_grids(c, out / "mesh", {out / "cache", options.level});
+    fmt::print("{}", grid_table(grids));
+    return steady_flow_run(c, grids, out, options.dump_graph);
+  }
   if (!c.grids.empty()) {
     std::vector<PreparedGrid> grids = build_grids(c, out / "mesh", {out / "cache", options.level});
     fmt::print("{}", grid_table(grids));
@@ -108,7 +119,8 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
   progress.finish();
   history.close();
 
-  std::ofstream(out / "step_graph.dot") << g.dot();
+  std::ofstream(options.dump_graph.empty() ? out / "step_graph.dot" : options.dump_graph)
+      << g.dot();
   fmt::print("{:<28} {:>8} {:>10}\n", "stage", "calls", "time s");
   for (const graph::StageTiming& t : g.timings())
     fmt::print("{:<28} {:>8} {:>10.3f}\n", t.name, t.calls, t.seconds);

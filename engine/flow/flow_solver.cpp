@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "engine/core/deterministic_sum.hpp"
 #include "engine/core/error.hpp"
 #include "engine/flow/lusgs.hpp"
+#include "engine/flow/sgs.hpp"
 
 namespace mtsflow::flow {
 
@@ -32,15 +34,44 @@ bool physical(const State5& w) {
 
 }  // namespace
 
+std::string_view implicit_scheme_name(ImplicitScheme scheme) {
+  switch (scheme) {
+    case ImplicitScheme::lusgs:
+      return "lusgs";
+    case ImplicitScheme::sgs:
+      return "sgs";
+  }
+  return "unknown";
+}
+
+ImplicitScheme parse_implicit_scheme(std::string_view name, std::string_view key) {
+  std::string accepted;
+  for (ImplicitScheme s : all_implicit_schemes) {
+    if (name == implicit_scheme_name(s)) return s;
+    accepted += accepted.empty() ? "" : ", ";
+    accepted += implicit_scheme_name(s);
+  }
+  throw InputError(std::string(key) + ": unknown implicit scheme '" + std::string(name) +
+                   "', expected one of " + accepted);
+}
+
 FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim& freestream,
                        const SolverOptions& options)
-    : gas_(gas), geometry_(&geometry), freestream_(freestream), options_(options) {
+    : gas_(gas),
+      geometry_(&geometry),
+      freestream_(freestream),
+      options_(options),
+      implicit_(options.implicit) {
+  if (options.sgs_sweeps < 1)
+    throw InputError(
+        fmt::format("flow.sgs_sweeps: must be at least 1, found {}", options.sgs_sweeps));
   const auto n = static_cast<std::size_t>(geometry.vertex_count());
   u_.resize(n);
   w_.resize(n);
   r_.resize(n);
   du_.resize(n);
-  dstar_.resize(n);
+  if (implicit_ == ImplicitScheme::lusgs) dstar_.resize(n);
+  if (implicit_ == ImplicitScheme::sgs) sgs_factors_.resize(n);
   spectral_sum_.resize(n);
   diagonal_.resize(n);
   edge_spectral_.resize(static_cast<std::size_t>(geometry.dual->edges.size()));
@@ -115,17 +146,51 @@ void FlowSolver::boundary_fluxes() {
 }
 
 void FlowSolver::time_step() {
-  const double factor = 1.0 / options_.cfl + 0.5 * options_.omega;
-  for_vertices(diagonal_.size(), [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+  switch (implicit_) {
+    case ImplicitScheme::lusgs: {
+      const double factor = 1.0 / options_.cfl + 0.5 * options_.omega;
+      for_vertices(diagonal_.size(),
+                   [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+      break;
+    }
+    case ImplicitScheme::sgs: {
+      // V_i / dt_i = sum_j lambda_ij / CFL with the local time step dt_i = CFL V_i / sum lambda.
+      const double factor = 1.0 / options_.cfl;
+      for_vertices(diagonal_.size(),
+                   [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+      sgs_factor_diagonal(gas_, *geometry_, {w_, diagonal_, options_.omega}, sgs_factors_);
+      break;
+    }
+  }
 }
 
 void FlowSolver::sweep_forward() {
-  lusgs_forward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_);
+  switch (implicit_) {
+    case ImplicitScheme::lusgs:
+      lusgs_forward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_);
+      break;
+    case ImplicitScheme::sgs:
+      sgs_forward(gas_, *geometry_, {w_, r_, sgs_factors_, options_.omega}, du_, true);
+      break;
+  }
 }
 
 void FlowSolver::sweep_backward() {
-  lusgs_backward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_,
-                 du_);
+  switch (implicit_) {
+    case ImplicitScheme::lusgs:
+      lusgs_backward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_,
+                     du_);
+      break;
+    case ImplicitScheme::sgs: {
+      const SgsInput in{w_, r_, sgs_factors_, options_.omega};
+      sgs_backward(gas_, *geometry_, in, du_);
+      for (int k = 1; k < options_.sgs_sweeps; ++k) {
+        sgs_forward(gas_, *geometry_, in, du_, false);
+        sgs_backward(gas_, *geometry_, in, du_);
+      }
+      break;
+    }
+  }
 }
 
 void FlowSolver::update() {

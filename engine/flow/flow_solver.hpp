@@ -3,21 +3,38 @@
 // pseudo-time iteration (docs/theory/flow-solver.md), each a method so that a flow
 // graph (graph/pseudo_time_graph.hpp) or a plain loop can run them in order:
 //   gradients -> limiters -> edge fluxes -> boundary fluxes -> time step ->
-//   LU-SGS forward -> LU-SGS backward -> update -> primitives (with the residual norm taken
+//   sweep forward -> sweep backward -> update -> primitives (with the residual norm taken
 //   after the boundary fluxes).
-// Steady mode: local time step dt_i = CFL V_i / sum_j lambda_ij, so the LU-SGS diagonal is
-// D_i = (1 / CFL + omega / 2) sum_j lambda_ij.
+// The implicit scheme of the sweeps is chosen once at set-up: matrix-free LU-SGS (lusgs.hpp) or
+// symmetric Gauss-Seidel with flux Jacobians (sgs.hpp).
+// Steady mode: local time step dt_i = CFL V_i / sum_j lambda_ij, so V_i / dt_i =
+// sum_j lambda_ij / CFL; the LU-SGS diagonal is D_i = (1 / CFL + omega / 2) sum_j lambda_ij, the
+// SGS blocks are D_i = (sum_j lambda_ij / CFL) I + sum_j A+_i(S_ij) + (1/2) sum_b rho_b,i I.
+#include <array>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "engine/flow/flow_geometry.hpp"
 #include "engine/flow/gas.hpp"
 #include "engine/flow/limiter_field.hpp"
 #include "engine/flow/residual.hpp"
+#include "engine/flow/sgs.hpp"
 
 #include <optional>
 
 namespace mtsflow::flow {
+
+/// The implicit pseudo-time solver: matrix-free LU-SGS or SGS with flux Jacobians.
+enum class ImplicitScheme { lusgs, sgs };
+
+inline constexpr std::array<ImplicitScheme, 2> all_implicit_schemes = {ImplicitScheme::lusgs,
+                                                                       ImplicitScheme::sgs};
+
+/// The case-file name: "lusgs", "sgs".
+std::string_view implicit_scheme_name(ImplicitScheme scheme);
+/// The scheme of a case-file name; InputError naming `key`, the value and the accepted names.
+ImplicitScheme parse_implicit_scheme(std::string_view name, std::string_view key = "flow.implicit");
 
 struct SolverOptions {
   ResidualOptions residual;
@@ -25,11 +42,14 @@ struct SolverOptions {
   GradientKind gradient = GradientKind::least_squares;
   LimiterParameters limiter;
   double cfl = 10.0;
-  double omega = 1.5;  ///< LU-SGS spectral-radius factor (>= 1)
+  double omega = 1.5;  ///< spectral-radius factor of LU-SGS and of the SGS split Jacobians (>= 1)
+  ImplicitScheme implicit = ImplicitScheme::lusgs;
+  int sgs_sweeps = 1;  ///< symmetric Gauss-Seidel sweeps per pseudo-time step (SGS, >= 1)
 };
 
 class FlowSolver {
  public:
+  /// InputError for sgs_sweeps < 1 (key "flow.sgs_sweeps").
   FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim& freestream,
              const SolverOptions& options);
 
@@ -47,8 +67,13 @@ class FlowSolver {
   void limiters();
   void edge_fluxes();
   void boundary_fluxes();
+  /// The local time step and the implicit diagonal: LU-SGS's scalar D_i, or SGS's LU-factorised
+  /// blocks D_i.
   void time_step();
+  /// LU-SGS: the forward sweep (dU*). SGS: the forward half of the first symmetric sweep.
   void sweep_forward();
+  /// LU-SGS: the backward sweep (dU). SGS: the backward half of the first symmetric sweep, then
+  /// the remaining sgs_sweeps - 1 symmetric sweeps.
   void sweep_backward();
   void update();
   /// RMS over vertices of the density residual per unit volume, R_rho,i / V_i.
@@ -74,8 +99,11 @@ class FlowSolver {
   const FlowGeometry* geometry_;
   Prim freestream_;
   SolverOptions options_;
-  std::vector<State5> u_, w_, r_, du_, dstar_;
+  const ImplicitScheme implicit_;  ///< fixed at set-up: the stages dispatch on it, once per call
+  std::vector<State5> u_, w_, r_, du_, dstar_;  ///< dstar_: LU-SGS only
+  /// diagonal_: LU-SGS's D_i, or SGS's V_i / dt_i
   std::vector<double> spectral_sum_, edge_spectral_, diagonal_;
+  std::vector<LuFactors5> sgs_factors_;  ///< SGS only: LU factors of D_i (200 B per vertex)
   std::optional<GradientOperator> gradient_;
   std::optional<LimiterField> limiter_;
   std::vector<Gradient5> grad_;

@@ -145,6 +145,7 @@ MeshSpec read_mesh(toml::node_view<const toml::node> m, const fs::path& folder) 
   s.centre_m = vec3(m["centre_m"].node()).value_or(s.centre_m);
   s.radius_inner_m = m["radius_inner_m"].value_or(s.radius_inner_m);
   s.radius_outer_m = m["radius_outer_m"].value_or(s.radius_outer_m);
+  s.size_wall_m = m["size_wall_m"].value_or(0.0);
   s.reference_grid = m["reference_grid"].value_or(s.reference_grid);
   s.level = m["level"].value_or(s.level);
   return s;
@@ -165,7 +166,7 @@ GridSpec read_grid(const toml::table& g, const fs::path& folder) {
 
 /// `has` tells which optional modules the file itself holds (apply_defaults creates every table).
 struct Present {
-  bool structure = false, rigid = false, rom = false, reference_model = false;
+  bool structure = false, rigid = false, rom = false, reference_model = false, flow = false;
 };
 
 Case read_case(const toml::table& doc, const fs::path& file, const fs::path& folder, Present has) {
@@ -213,6 +214,35 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     c.rigid = rg;
   }
   if (has.rom) c.rom = read_rom_spec(*doc["rom"].as_table(), folder, has.reference_model);
+  if (const auto f = doc["flow"]; has.flow) {
+    FlowSpec fl;
+    fl.mach = f["mach"].value_or(fl.mach);
+    fl.angle_of_attack_deg = f["angle_of_attack_deg"].value_or(0.0);
+    fl.sideslip_deg = f["sideslip_deg"].value_or(0.0);
+    fl.pressure_pa = f["pressure_pa"].value_or(fl.pressure_pa);
+    fl.temperature_K = f["temperature_K"].value_or(fl.temperature_K);
+    fl.flux = f["flux"].value_or(fl.flux);
+    fl.second_order = f["second_order"].value_or(true);
+    fl.gradient = f["gradient"].value_or(fl.gradient);
+    fl.limiter = f["limiter"].value_or(fl.limiter);
+    fl.venkat_k = f["venkat_k"].value_or(fl.venkat_k);
+    fl.cfl = f["cfl"].value_or(fl.cfl);
+    fl.cfl_start = f["cfl_start"].value_or(fl.cfl_start);
+    fl.cfl_ramp_iterations = f["cfl_ramp_iterations"].value_or(fl.cfl_ramp_iterations);
+    fl.lusgs_omega = f["lusgs_omega"].value_or(fl.lusgs_omega);
+    fl.implicit = f["implicit"].value_or(fl.implicit);
+    fl.sgs_sweeps = static_cast<int>(f["sgs_sweeps"].value_or(std::int64_t{1}));
+    fl.max_iterations = f["max_iterations"].value_or(fl.max_iterations);
+    fl.residual_orders = f["residual_orders"].value_or(fl.residual_orders);
+    fl.reference_area_m2 = f["reference_area_m2"].value_or(1.0);
+    fl.reference_length_m = f["reference_length_m"].value_or(1.0);
+    fl.moment_centre_m = vec3(f["moment_centre_m"].node()).value_or(Vec3{});
+    if (const auto* b = f["boundary"].as_array())
+      for (const toml::node& e : *b)
+        fl.boundary.push_back({(*e.as_table())["marker"].value_or(std::string()),
+                               (*e.as_table())["kind"].value_or(std::string())});
+    c.flow = fl;
+  }
   return c;
 }
 
@@ -247,6 +277,9 @@ Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {
   check_grids(doc, folder, problems);
   check_structure(doc, folder, problems);
   check_rom(doc, folder, problems);
+  if (doc.contains("flow") && !doc.contains("grid"))
+    problems.add(schema::position(doc["flow"].node()->source()),
+                 "table 'flow': expected a [[grid]] to solve the flow on, found none");
   if (!doc.contains("grid") && !doc.contains("structure") && !doc.contains("rigid") &&
       !doc.contains("rom"))
     problems.add(schema::position(doc.source()),
@@ -254,7 +287,7 @@ Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {
   problems.throw_if_any(file);
   const auto* rom = doc.get_as<toml::table>("rom");
   const Present has{doc.contains("structure"), doc.contains("rigid"), rom != nullptr,
-                    rom && rom->contains("reference_model")};
+                    rom && rom->contains("reference_model"), doc.contains("flow")};
   schema::apply_defaults(case_schema(), doc);
   return read_case(doc, file_for_messages, folder, has);
 }

@@ -31,6 +31,7 @@ struct MeshSpec {
   Vec3 centre_m{0.0, 0.0, 0.0};                      ///< gmsh_sphere_shell
   double radius_inner_m = 0.5;                       ///< gmsh_sphere_shell
   double radius_outer_m = 1.0;                       ///< gmsh_sphere_shell
+  double size_wall_m = 0.0;                          ///< gmsh_sphere_shell: size on the sphere
   std::string reference_grid =
       "background";              ///< reference: background, store, wing_alone, store_alone
   std::string level = "coarse";  ///< reference: coarse, medium, fine
@@ -71,6 +72,25 @@ struct RigidSpec {
 struct GeometrySpec {
   std::filesystem::path section_file;  ///< resolved against the case folder
   Vec3 store_nose_m{0.20, 0.381, -0.10};
+};
+
+/// [flow]: the flow solver's free stream, numerics and boundary conditions.
+struct FlowSpec {
+  double mach = 0.5, angle_of_attack_deg = 0.0, sideslip_deg = 0.0;
+  double pressure_pa = 101325.0, temperature_K = 288.15;
+  std::string flux = "roe", gradient = "least_squares", limiter = "venkatakrishnan";
+  std::string implicit = "lusgs";
+  int sgs_sweeps = 1;
+  bool second_order = true;
+  double venkat_k = 5.0, cfl = 50.0, cfl_start = 5.0, lusgs_omega = 1.5;
+  std::int64_t cfl_ramp_iterations = 50, max_iterations = 2000;
+  double residual_orders = 8.0;
+  double reference_area_m2 = 1.0, reference_length_m = 1.0;
+  Vec3 moment_centre_m;
+  struct Boundary {
+    std::string marker, kind;
+  };
+  std::vector<Boundary> boundary;
 };
 
 /// [rom]: the ARX reduced-order model (docs/theory/rom.md); read by `mtsflow rom`.
@@ -127,6 +147,7 @@ struct Case {
   std::optional<StructureSpec> structure;
   std::optional<RigidSpec> rigid;
   std::optional<RomSpec> rom;
+  std::optional<FlowSpec> flow;
 };
 
 /// Reads and checks a case file; throws InputError listing every problem found.

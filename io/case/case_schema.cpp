@@ -62,6 +62,9 @@ schema::Key make_case_schema() {
             .above(0.0).required().when("source", sphere),
         floating("radius_outer_m", "m", "Radius of the outer sphere (> radius_inner_m).")
             .above(0.0).required().when("source", sphere),
+        floating("size_wall_m", "m", "Target element size on the inner sphere, growing linearly "
+                 "to size_m at half the gap; 0: size_m everywhere.")
+            .at_least(0.0).default_to(0.0).when("source", sphere),
         one_of("reference_grid", {"background", "store", "wing_alone", "store_alone"},
                "Which grid of the reference case ([geometry], docs/geometry.md).")
             .required().when("source", {"reference"}),
@@ -123,6 +126,59 @@ schema::Key make_case_schema() {
           .default_to(9.80665),
       boolean("write_surface", "Write the store's surface (the [geometry] store, coarse grid) "
               "moving with the body to store.pvd at every output step.").default_to(false),
+    }),
+    table("flow", "Inviscid compressible flow on the median dual (paper section 2.2, "
+          "docs/theory/flow-solver.md). Steady: pseudo-time iterations with local time steps "
+          "until the residual has dropped `residual_orders` or `max_iterations` are done. The "
+          "flow is solved on the case's first grid.", {
+      one_of("mode", {"steady"}, "Steady flow (unsteady dual time stepping comes with the ALE "
+             "solver).").default_to("steady"),
+      floating("mach", "", "Free-stream Mach number.").above(0.0).required(),
+      floating("angle_of_attack_deg", "deg", "Angle of attack: the stream turns from +x "
+               "towards +z.").in_range(-90.0, 90.0).default_to(0.0),
+      floating("sideslip_deg", "deg", "Sideslip: the stream turns towards +y.")
+          .in_range(-90.0, 90.0).default_to(0.0),
+      floating("pressure_pa", "Pa", "Free-stream static pressure.").above(0.0)
+          .default_to(101325.0),
+      floating("temperature_K", "K", "Free-stream static temperature.").above(0.0)
+          .default_to(288.15),
+      one_of("flux", {"roe", "steger_warming", "van_leer", "ausm_plus", "ausm_plus_up"},
+             "Inviscid flux scheme.").default_to("roe"),
+      boolean("second_order", "MUSCL reconstruction with limited gradients.").default_to(true),
+      one_of("gradient", {"least_squares", "green_gauss"}, "Gradient method (least squares: "
+             "inverse-distance weighted).").default_to("least_squares"),
+      one_of("limiter", {"venkatakrishnan", "barth_jespersen", "none"}, "Slope limiter.")
+          .default_to("venkatakrishnan"),
+      floating("venkat_k", "", "Venkatakrishnan's constant K (eps^2 = (K h)^3).").at_least(0.0)
+          .default_to(5.0),
+      floating("cfl", "", "CFL number of the local time step after the ramp.").above(0.0)
+          .default_to(50.0),
+      floating("cfl_start", "", "CFL number of the first iteration.").above(0.0)
+          .default_to(5.0),
+      integer("cfl_ramp_iterations", "", "Iterations over which the CFL number grows "
+              "geometrically from cfl_start to cfl.").at_least(0).default_to(std::int64_t{50}),
+      one_of("implicit", {"lusgs", "sgs"}, "Pseudo-time solver: matrix-free LU-SGS, or "
+             "symmetric Gauss-Seidel with flux Jacobians (docs/theory/flow-solver.md).")
+          .default_to("lusgs"),
+      integer("sgs_sweeps", "", "Symmetric sweeps of SGS per iteration.").in_range(1, 20)
+          .default_to(std::int64_t{1}).when("implicit", {"sgs"}),
+      floating("lusgs_omega", "", "Factor omega on the spectral radius in the implicit "
+               "operator (>= 1).").at_least(1.0).default_to(1.5),
+      integer("max_iterations", "", "Iteration limit.").at_least(1)
+          .default_to(std::int64_t{2000}),
+      floating("residual_orders", "", "Stop when the density residual has dropped this many "
+               "orders of magnitude.").above(0.0).default_to(8.0),
+      floating("reference_area_m2", "m^2", "Reference area of the force coefficients.")
+          .above(0.0).default_to(1.0),
+      floating("reference_length_m", "m", "Reference length of the moment coefficients.")
+          .above(0.0).default_to(1.0),
+      float_array("moment_centre_m", 3, "m", "Moment reference point.").default_to(zero),
+      table_array("boundary", "Boundary condition of each marker of the grid; every marker "
+                  "must be listed.", {
+        string("marker", "Marker name (a physical surface of the grid).").not_empty().required(),
+        one_of("kind", {"farfield", "slip_wall", "symmetry"}, "Characteristic far field, slip "
+               "wall (forces are integrated on these), symmetry plane.").required(),
+      }),
     }),
     table("rom", "ARX reduced-order model of the generalized aerodynamic forces (paper section "
           "2.5, docs/theory/rom.md), used by `mtsflow rom`: training signal, identification, "

@@ -10,51 +10,17 @@
 #include <memory>
 #include <tuple>
 
+#include "box_case.hpp"
 #include "engine/core/error.hpp"
 #include "engine/flow/flow_solver.hpp"
 #include "engine/flow/freestream.hpp"
-#include "engine/mesh/box_mesh.hpp"
-#include "engine/mesh/median_dual.hpp"
-#include "engine/mesh/topology.hpp"
 
 namespace mtsflow::flow {
 namespace {
 
-struct Box {
-  mesh::Mesh mesh;
-  mesh::MedianDual dual;
-  FlowGeometry geometry;
-};
-
-/// A perturbed mixed box 2 x 1 x 1 m; markers ymin/ymax as `sides`, zmin as `floor`, the rest
-/// far field.
-std::unique_ptr<Box> make_box(BoundaryKind sides, BoundaryKind floor, int n = 6,
-                              mesh::BoxPattern pattern = mesh::BoxPattern::mixed) {
-  auto b = std::make_unique<Box>();
-  mesh::BoxSpec s;
-  s.max_m = {2.0, 1.0, 1.0};
-  s.cells = {2 * n, n, n};
-  s.pattern = pattern;
-  s.perturbation = 0.15;
-  b->mesh = mesh::make_box_mesh(s);
-  mesh::prepare_boundary(b->mesh, "box");
-  b->dual = mesh::build_median_dual(b->mesh);
-  b->geometry = make_flow_geometry(b->mesh.points(), b->dual, [&](const std::string& m) {
-    if (m == "ymin" || m == "ymax") return sides;
-    if (m == "zmin") return floor;
-    return BoundaryKind::farfield;
-  });
-  return b;
-}
-
-double max_deviation(std::span<const State5> w, const Prim& f) {
-  const State5 ref = to_array(f);
-  const double scale[5] = {f.rho, norm(f.u), norm(f.u), norm(f.u), f.p};
-  double m = 0.0;
-  for (const State5& x : w)
-    for (std::size_t q = 0; q < 5; ++q) m = std::max(m, std::abs(x[q] - ref[q]) / scale[q]);
-  return m;
-}
+using test::make_box;
+using test::max_deviation;
+using test::perturbed;
 
 TEST(FlowSolver, UniformStreamIsPreservedByEveryScheme) {
   const Gas gas;
@@ -85,17 +51,6 @@ TEST(FlowSolver, InclinedStreamThroughFarFieldIsPreserved) {
     for (int k = 0; k < 20; ++k) solver.iterate();
     EXPECT_LT(max_deviation(solver.primitive(), inf), 1e-12) << flux_scheme_name(scheme);
   }
-}
-
-/// The free stream with a smooth density and pressure bump in the middle of the box.
-std::vector<State5> perturbed(const Box& b, const Prim& inf) {
-  std::vector<State5> w(b.mesh.points().size());
-  for (std::size_t v = 0; v < w.size(); ++v) {
-    const Vec3 d = b.mesh.points()[v] - Vec3{1.0, 0.5, 0.5};
-    const double bump = 0.2 * std::exp(-dot(d, d) / 0.02);
-    w[v] = to_array(Prim{inf.rho * (1.0 + bump), inf.u, inf.p * (1.0 + bump)});
-  }
-  return w;
 }
 
 class Convergence : public ::testing::TestWithParam<std::tuple<bool, GradientKind, LimiterKind>> {};

@@ -1,0 +1,225 @@
+// A steady flow run (`mtsflow run` on a case with [flow] mode = "steady"): pseudo-time
+// iterations of the case's first grid through the pseudo-time flow graph, with the CFL ramp, until
+// the density residual has dropped `residual_orders` or `max_iterations` are done. Writes the
+// history (residual, CFL, force coefficients per iteration), the volume solution (.vtu), the
+// surface pressure of every slip wall (.vtp), a checkpoint, the graph (DOT) and a report.
+#include <fmt/core.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "app/flow_run.hpp"
+#include "app/progress.hpp"
+#include "engine/core/error.hpp"
+#include "engine/flow/forces.hpp"
+#include "engine/flow/freestream.hpp"
+#include "graph/pseudo_time_graph.hpp"
+#include "io/hdf5/checkpoint.hpp"
+#include "io/hdf5/history.hpp"
+#include "io/vtk/vtp_writer.hpp"
+#include "io/vtk/vtu_writer.hpp"
+
+namespace mtsflow::app {
+
+namespace {
+
+flow::BoundaryKind parse_kind(const std::string& k) {
+  if (k == "farfield") return flow::BoundaryKind::farfield;
+  if (k == "slip_wall") return flow::BoundaryKind::slip_wall;
+  return flow::BoundaryKind::symmetry;
+}
+
+flow::SolverOptions solver_options(const io::FlowSpec& f) {
+  flow::SolverOptions o;
+  o.residual.scheme = flow::parse_flux_scheme(f.flux, "flow.flux");
+  o.residual.parameters.ausm_up_mach_inf = f.mach;
+  o.second_order = f.second_order;
+  o.gradient = f.gradient == "green_gauss" ? flow::GradientKind::green_gauss
+                                           : flow::GradientKind::least_squares;
+  o.limiter.kind = f.limiter == "none"              ? flow::LimiterKind::none
+                   : f.limiter == "barth_jespersen" ? flow::LimiterKind::barth_jespersen
+                                                    : flow::LimiterKind::venkatakrishnan;
+  o.limiter.venkat_k = f.venkat_k;
+  o.cfl = f.cfl_start;
+  o.omega = f.lusgs_omega;
+  o.implicit = flow::parse_implicit_scheme(f.implicit, "flow.implicit");
+  o.sgs_sweeps = f.sgs_sweeps;
+  return o;
+}
+
+}  // namespace
+
+flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
+  const io::FlowSpec& f = *c.flow;
+  std::string markers;
+  for (const mesh::BoundaryMetrics& b : g.dual.boundary) markers += " '" + b.marker + "'";
+  for (const io::FlowSpec::Boundary& b : f.boundary) {
+    bool found = false;
+    for (const mesh::BoundaryMetrics& m : g.dual.boundary) found = found || m.marker == b.marker;
+    if (!found)
+      throw InputError(
+          fmt::format("{}: [[flow.boundary]] marker '{}' is not a marker of grid "
+                      "'{}' (its markers:{})",
+                      c.file.string(), b.marker, g.grid.name, markers));
+  }
+  return flow::make_flow_geometry(g.grid.mesh.points(), g.dual, [&](const std::string& name) {
+    for (const io::FlowSpec::Boundary& b : f.boundary)
+      if (b.marker == name) return parse_kind(b.kind);
+    throw InputError(
+        fmt::format("{}: marker '{}' of grid '{}' has no [[flow.boundary]] entry "
+                    "(give it kind = \"farfield\", \"slip_wall\" or \"symmetry\")",
+                    c.file.string(), name, g.grid.name));
+  });
+}
+
+FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
+                       double q_inf) {
+  FlowFields f;
+  for (const flow::State5& x : w) {
+    const flow::Prim p = flow::prim_from_array(x);
+    f.density.push_back(p.rho);
+    f.velocity.insert(f.velocity.end(), {p.u.x, p.u.y, p.u.z});
+    f.pressure.push_back(p.p);
+    f.mach.push_back(flow::mach(gas, p));
+    f.cp.push_back((p.p - p_inf) / q_inf);
+  }
+  return f;
+}
+
+int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
+                    const std::filesystem::path& out, const std::filesystem::path& dump_graph) {
+  const io::FlowSpec& spec = *c.flow;
+  const PreparedGrid& g = grids.front();
+  if (grids.size() > 1)
+    spdlog::warn("[flow]: solving on grid '{}' only (overset assembly is not available yet)",
+                 g.grid.name);
+  const flow::Gas gas;
+  const flow::Prim inf =
+      flow::freestream_state(gas, {spec.mach, spec.angle_of_attack_deg, spec.sideslip_deg,
+                                   spec.pressure_pa, spec.temperature_K});
+  const double q_inf = flow::dynamic_pressure(inf);
+  const flow::FlowGeometry geometry = flow_geometry(c, g);
+  flow::FlowSolver solver(gas, geometry, inf, solver_options(spec));
+  graph::PseudoTimeGraph iteration({{g.grid.name, &solver}});
+  spdlog::info(
+      "steady flow on '{}': {} vertices, {} edges in {} colours, {} vertex colours; M = "
+      "{}, alpha = {} deg, {} {} order, {}",
+      g.grid.name, geometry.vertex_count(), g.dual.edges.size(),
+      geometry.edge_colours.colour_count(), geometry.vertex_colours.colour_count(), spec.mach,
+      spec.angle_of_attack_deg, spec.flux, spec.second_order ? "second" : "first", spec.implicit);
+
+  std::vector<std::size_t> walls;
+  for (std::size_t m = 0; m < geometry.marker_kind.size(); ++m)
+    if (geometry.marker_kind[m] == flow::BoundaryKind::slip_wall) walls.push_back(m);
+  const auto loads = [&] {
+    flow::Loads total;
+    for (std::size_t m : walls) {
+      const flow::Loads l = flow::pressure_loads(g.dual.boundary[m], geometry.points,
+                                                 solver.primitive(), inf.p, spec.moment_centre_m);
+      total.force_n += l.force_n;
+      total.moment_n_m += l.moment_n_m;
+    }
+    return flow::coefficients(total, q_inf, spec.reference_area_m2, spec.reference_length_m,
+                              spec.angle_of_attack_deg, spec.sideslip_deg);
+  };
+
+  io::History history =
+      io::History::create((out / "history.h5").string(), {{"residual_rho", "kg/(m^3 s)"},
+                                                          {"residual_drop_orders", ""},
+                                                          {"cfl", ""},
+                                                          {"cl", ""},
+                                                          {"cd", ""},
+                                                          {"cs", ""},
+                                                          {"cm", ""}});
+  Progress progress("steady flow", spec.max_iterations, "iterations");
+  const auto start = std::chrono::steady_clock::now();
+  double first = 0.0, drop = 0.0;
+  std::int64_t it = 0;
+  std::vector<flow::State5> last_good(solver.primitive().begin(), solver.primitive().end());
+  try {
+    for (it = 1; it <= spec.max_iterations; ++it) {
+      const double ramp = spec.cfl_ramp_iterations > 0
+                              ? std::min(1.0, static_cast<double>(it - 1) /
+                                                  static_cast<double>(spec.cfl_ramp_iterations))
+                              : 1.0;
+      const double cfl = spec.cfl_start * std::pow(spec.cfl / spec.cfl_start, ramp);
+      solver.set_cfl(cfl);
+      const double norm = iteration.run().front();
+      if (it == 1) first = norm;
+      drop = first > 0.0 ? std::log10(first / norm) : 0.0;
+      const flow::Coefficients k = loads();
+      history.append(it, 0.0,
+                     std::vector<double>{norm, drop, cfl, k.lift, k.drag, k.side, k.pitch});
+      if (it % 50 == 0) last_good.assign(solver.primitive().begin(), solver.primitive().end());
+      progress.update(it);
+      if (drop >= spec.residual_orders) break;
+    }
+  } catch (const RunError& e) {
+    history.close();
+    const FlowFields f = flow_fields(gas, last_good, inf.p, q_inf);
+    io::write_vtu(out / "last_good.vtu", g.grid.mesh, f.point_fields());
+    throw RunError(fmt::format("{} (iteration {}); the last good state (iteration {}) is in {}",
+                               e.what(), it, (it / 50) * 50, (out / "last_good.vtu").string()));
+  }
+  it = std::min(it, spec.max_iterations);
+  progress.finish();
+  history.close();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  FlowFields f = flow_fields(gas, solver.primitive(), inf.p, q_inf);
+  for (std::size_t v = 0; v < f.density.size(); ++v)
+    f.residual.push_back(solver.residual()[v][0] / g.dual.volume[v]);
+  io::write_vtu(out / "solution.vtu", g.grid.mesh, f.point_fields());
+  for (std::size_t m : walls) {
+    const mesh::Index marker = g.grid.mesh.find_marker(g.dual.boundary[m].marker);
+    const std::vector<mesh::Index> vs = io::marker_vertices(g.grid.mesh, marker);
+    FlowFields s;
+    for (mesh::Index v : vs) {
+      const auto i = static_cast<std::size_t>(v);
+      s.pressure.push_back(f.pressure[i]);
+      s.cp.push_back(f.cp[i]);
+      s.mach.push_back(f.mach[i]);
+    }
+    const std::vector<io::Field> fields{
+        {"pressure", 1, s.pressure}, {"cp", 1, s.cp}, {"mach", 1, s.mach}};
+    io::write_vtp(out / fmt::format("surface_{}.vtp", g.dual.boundary[m].marker), g.grid.mesh,
+                  marker, fields);
+  }
+  io::CheckpointData data;
+  data.integers["iteration"] = {it};
+  data.strings["case"] = c.name;
+  std::vector<double> state;
+  for (const flow::State5& x : solver.conservative()) state.insert(state.end(), x.begin(), x.end());
+  data.reals["flow/" + g.grid.name + "/conservative"] = state;
+  io::write_checkpoint((out / "checkpoint.h5").string(), data);
+  std::ofstream(dump_graph.empty() ? out / "flow_graph.dot" : dump_graph)
+      << iteration.stages().dot();
+
+  const flow::Coefficients k = loads();
+  fmt::print("{:<28} {:>8} {:>10}\n", "stage", "calls", "time s");
+  for (const graph::StageTiming& t : iteration.stages().timings())
+    fmt::print("{:<28} {:>8} {:>10.3f}\n", t.name, t.calls, t.seconds);
+  const std::string report = fmt::format(
+      "steady flow '{}' on grid '{}' ({} vertices): {} iterations, residual dropped {:.2f} "
+      "orders, {:.3f} s ({:.3g} s per iteration, {:.3g} vertex-iterations/s)\n"
+      "M = {}, alpha = {} deg, q = {:.6g} Pa, S_ref = {} m^2, L_ref = {} m\n"
+      "CL = {:.6f}  CD = {:.6f}  CS = {:.6f}  CM = {:.6f}\n",
+      c.name, g.grid.name, geometry.vertex_count(), it, drop, seconds,
+      seconds / static_cast<double>(it),
+      static_cast<double>(geometry.vertex_count()) * static_cast<double>(it) / seconds, spec.mach,
+      spec.angle_of_attack_deg, q_inf, spec.reference_area_m2, spec.reference_length_m, k.lift,
+      k.drag, k.side, k.pitch);
+  fmt::print("{}", report);
+  std::ofstream(out / "report.txt") << report;
+  if (drop < spec.residual_orders)
+    spdlog::warn("the residual dropped {:.2f} orders, not the {} asked, in {} iterations", drop,
+                 spec.residual_orders, it);
+  spdlog::info("wrote {}, solution.vtu, surface_*.vtp, checkpoint.h5, report.txt in {}",
+               history.path(), out.string());
+  return 0;
+}
+
+}  // namespace mtsflow::app

@@ -1,0 +1,108 @@
+// `mtsflow run` on a case with [flow]: a steady inviscid flow about a coarse sphere converges,
+// writes its history, solution, surface, checkpoint, graph and report, and gives a symmetric
+// load (lift and side force far below the drag of the coarse mesh); markers without a boundary
+// kind, or kinds for markers the grid lacks, exit 1 naming them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_support.hpp"
+#include "io/hdf5/history.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mtsflow::test::mtsflow;
+using mtsflow::test::scratch;
+
+std::string sphere_case(const std::string& boundary) {
+  return R"([case]
+name = "sphere-cli"
+[time]
+step_s = 1.0
+steps = 1
+[[grid]]
+name = "sphere"
+[grid.mesh]
+source = "gmsh_sphere_shell"
+centre_m = [0.0, 0.0, 0.0]
+radius_inner_m = 0.5
+radius_outer_m = 4.0
+size_m = 1.0
+size_wall_m = 0.12
+[flow]
+mach = 0.5
+second_order = false
+implicit = "sgs"
+sgs_sweeps = 2
+cfl = 100.0
+max_iterations = 400
+residual_orders = 6.0
+reference_area_m2 = 0.785398
+)" + boundary;
+}
+
+const std::string both = R"([[flow.boundary]]
+marker = "wall"
+kind = "slip_wall"
+[[flow.boundary]]
+marker = "overset"
+kind = "farfield"
+)";
+
+double value_after(const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + label.size()));
+}
+
+TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
+  const fs::path dir = scratch("flow_sphere");
+  std::ofstream(dir / "case.toml") << sphere_case(both);
+  const auto r =
+      mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string() +
+              " --dump-graph " + (dir / "graph.dot").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("residual dropped 6."), std::string::npos) << r.output;
+  for (const char* f : {"history.h5", "history.csv", "solution.vtu", "surface_wall.vtp",
+                        "checkpoint.h5", "report.txt"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  std::ifstream dot(dir / "graph.dot");
+  const std::string graph((std::istreambuf_iterator<char>(dot)), std::istreambuf_iterator<char>());
+  EXPECT_NE(graph.find("sphere.lusgs_forward"), std::string::npos);
+  const mtsflow::io::HistoryData h =
+      mtsflow::io::read_history((dir / "out" / "history.h5").string());
+  ASSERT_GT(h.rows(), 10u);
+  EXPECT_GE(h.column("residual_drop_orders").back(), 6.0);
+  const double cd = value_after(r.output, "CD = "), cl = value_after(r.output, "CL = "),
+               cs = value_after(r.output, "CS = ");
+  EXPECT_GT(cd, 0.0);  // the first-order scheme's entropy drag
+  EXPECT_LT(std::abs(cl), 0.1 * cd);
+  EXPECT_LT(std::abs(cs), 0.1 * cd);
+}
+
+TEST(FlowCli, EveryMarkerNeedsABoundaryKind) {
+  const fs::path dir = scratch("flow_markers");
+  std::ofstream(dir / "missing.toml") << sphere_case(R"([[flow.boundary]]
+marker = "wall"
+kind = "slip_wall"
+)");
+  auto r =
+      mtsflow("--output " + (dir / "out").string() + " run " + (dir / "missing.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("marker 'overset' of grid 'sphere' has no [[flow.boundary]] entry"),
+            std::string::npos)
+      << r.output;
+  std::ofstream(dir / "extra.toml") << sphere_case(both + R"([[flow.boundary]]
+marker = "wing"
+kind = "slip_wall"
+)");
+  r = mtsflow("--output " + (dir / "out").string() + " run " + (dir / "extra.toml").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("marker 'wing' is not a marker of grid 'sphere'"), std::string::npos)
+      << r.output;
+}
+
+}  // namespace
