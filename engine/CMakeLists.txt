@@ -1,5 +1,6 @@
 add_library(mtsflow_engine
   mesh/box_mesh.cpp
+  motion/ale_face_speed.cpp
   motion/rigid_motion.cpp
   mesh/cell_dual.cpp
   mesh/colouring.cpp

@@ -14,6 +14,7 @@ PseudoTimeGraph::PseudoTimeGraph(std::vector<Grid> grids)
     then("limiters", [s] { s->limiters(); });
     then("edge_fluxes", [s] { s->edge_fluxes(); });
     then("boundary_fluxes", [s] { s->boundary_fluxes(); });
+    then("unsteady_source", [s] { s->unsteady_source(); });
     then("residual_norm", [this, s, g] { norms_[g] = s->residual_norm(); });
     then("time_step", [s] { s->time_step(); });
     then("lusgs_forward", [s] { s->sweep_forward(); });

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "engine/core/deterministic_sum.hpp"
@@ -81,6 +82,11 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
     grad_.resize(n);
     phi_.resize(n);
   }
+  if (options.time != TimeScheme::steady && !(options.physical_step_s > 0.0))
+    throw InputError(
+        fmt::format("flow.time_step_s: dual time stepping needs a positive physical "
+                    "step, found {}",
+                    options.physical_step_s));
   initialise(freestream);
 }
 
@@ -145,19 +151,59 @@ void FlowSolver::boundary_fluxes() {
   add_boundary_fluxes(gas_, options_.residual, *geometry_, residual_input(), residual_output());
 }
 
+void FlowSolver::begin_physical_step() {
+  if (options_.time == TimeScheme::steady) return;
+  const std::vector<double>& volume = geometry_->dual->volume;
+  u_nm1_.swap(u_n_);
+  vol_nm1_.swap(vol_n_);
+  u_n_ = u_;
+  vol_n_ = volume;
+  ++physical_steps_;
+  const double dt = options_.physical_step_s;
+  if (options_.time == TimeScheme::bdf2 && physical_steps_ >= 2)
+    bdf_ = {1.5 / dt, -2.0 / dt, 0.5 / dt};
+  else
+    bdf_ = {1.0 / dt, -1.0 / dt, 0.0};
+}
+
+void FlowSolver::geometry_changed() {
+  if (gradient_) gradient_->update_geometry();
+  if (limiter_) limiter_->update_geometry();
+}
+
+void FlowSolver::unsteady_source() {
+  if (options_.time == TimeScheme::steady) return;
+  if (physical_steps_ == 0)
+    throw std::logic_error("FlowSolver: begin_physical_step() before the first iteration");
+  const std::vector<double>& volume = geometry_->dual->volume;
+  const bool second = bdf_[2] != 0.0;
+  for_vertices(r_.size(), [&](std::size_t v) {
+    for (std::size_t q = 0; q < 5; ++q) {
+      double t = bdf_[0] * volume[v] * u_[v][q] + bdf_[1] * vol_n_[v] * u_n_[v][q];
+      if (second) t += bdf_[2] * vol_nm1_[v] * u_nm1_[v][q];
+      r_[v][q] += t;
+    }
+  });
+}
+
 void FlowSolver::time_step() {
+  // The physical-time term c0 V_i / dt on the diagonal (dual time stepping).
+  const std::vector<double>& volume = geometry_->dual->volume;
+  const double c0 = options_.time == TimeScheme::steady ? 0.0 : bdf_[0];
   switch (implicit_) {
     case ImplicitScheme::lusgs: {
       const double factor = 1.0 / options_.cfl + 0.5 * options_.omega;
-      for_vertices(diagonal_.size(),
-                   [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+      for_vertices(diagonal_.size(), [&](std::size_t v) {
+        diagonal_[v] = factor * spectral_sum_[v] + c0 * volume[v];
+      });
       break;
     }
     case ImplicitScheme::sgs: {
       // V_i / dt_i = sum_j lambda_ij / CFL with the local time step dt_i = CFL V_i / sum lambda.
       const double factor = 1.0 / options_.cfl;
-      for_vertices(diagonal_.size(),
-                   [&](std::size_t v) { diagonal_[v] = factor * spectral_sum_[v]; });
+      for_vertices(diagonal_.size(), [&](std::size_t v) {
+        diagonal_[v] = factor * spectral_sum_[v] + c0 * volume[v];
+      });
       sgs_factor_diagonal(gas_, *geometry_, {w_, diagonal_, options_.omega}, sgs_factors_);
       break;
     }
@@ -213,6 +259,7 @@ double FlowSolver::iterate() {
   limiters();
   edge_fluxes();
   boundary_fluxes();
+  unsteady_source();
   const double norm = residual_norm();
   time_step();
   sweep_forward();

@@ -36,9 +36,14 @@ std::string_view implicit_scheme_name(ImplicitScheme scheme);
 /// The scheme of a case-file name; InputError naming `key`, the value and the accepted names.
 ImplicitScheme parse_implicit_scheme(std::string_view name, std::string_view key = "flow.implicit");
 
+/// Physical time: steady (local pseudo-time steps only), or dual time stepping with BDF1 / BDF2.
+enum class TimeScheme { steady, bdf1, bdf2 };
+
 struct SolverOptions {
   ResidualOptions residual;
-  bool second_order = false;  ///< MUSCL reconstruction with gradients and limiters
+  TimeScheme time = TimeScheme::steady;
+  double physical_step_s = 0.0;  ///< dt of the physical time (dual time stepping)
+  bool second_order = false;     ///< MUSCL reconstruction with gradients and limiters
   GradientKind gradient = GradientKind::least_squares;
   LimiterParameters limiter;
   double cfl = 10.0;
@@ -67,6 +72,9 @@ class FlowSolver {
   void limiters();
   void edge_fluxes();
   void boundary_fluxes();
+  /// Dual time stepping only (a no-op when steady): adds the BDF term of the physical time to
+  /// the residual, R*_i = R_i + (c0 V_i U_i + c1 V^n_i U^n_i + c2 V^(n-1)_i U^(n-1)_i) / dt.
+  void unsteady_source();
   /// The local time step and the implicit diagonal: LU-SGS's scalar D_i, or SGS's LU-factorised
   /// blocks D_i.
   void time_step();
@@ -81,6 +89,15 @@ class FlowSolver {
 
   /// All stages in order; returns residual_norm() of the residual evaluated in this iteration.
   double iterate();
+
+  /// Dual time stepping: starts physical step n -> n+1, keeping U and the dual volumes as level
+  /// n (and the previous ones as n-1). Call before the grid moves to t^(n+1). BDF2 starts with
+  /// one BDF1 step.
+  void begin_physical_step();
+  /// After the grid's metrics changed (it moved): refreshes the cached geometry of the gradient
+  /// and limiter operators.
+  void geometry_changed();
+  long physical_steps() const { return physical_steps_; }
 
   void set_cfl(double cfl) { options_.cfl = cfl; }
   const SolverOptions& options() const { return options_; }
@@ -108,6 +125,10 @@ class FlowSolver {
   std::optional<LimiterField> limiter_;
   std::vector<Gradient5> grad_;
   std::vector<State5> phi_;
+  std::vector<State5> u_n_, u_nm1_;      ///< dual time: U at levels n and n-1
+  std::vector<double> vol_n_, vol_nm1_;  ///< dual time: dual volumes at levels n and n-1
+  long physical_steps_ = 0;
+  std::array<double, 3> bdf_{};  ///< c0, c1, c2 of the current physical step (over dt)
 };
 
 }  // namespace mtsflow::flow

@@ -44,11 +44,14 @@ CellDual compute_cell_dual(CellType type, std::span<const Vec3> x) {
       // Triangle (m, cf, centre): on an outward face traversed p -> q its area vector
       // 0.5 (centre - m) x (cf - m) points from p towards q.
       const Vec3 s = 0.5 * cross(centre - m, cf - m);
+      const Vec3 moment = cross((1.0 / 3.0) * (m + cf + centre), s);
       const int e = table[p][q];
       if (e > 0) {
         d.edge_area[e - 1] += s;
+        d.edge_moment[e - 1] += moment;
       } else {
         d.edge_area[-e - 1] -= s;
+        d.edge_moment[-e - 1] -= moment;
       }
       const double vp = tet_volume(x[p], cf, m, centre);
       const double vq = tet_volume(x[q], m, cf, centre);

@@ -13,7 +13,10 @@
 namespace mtsflow::mesh {
 
 struct CellDual {
-  std::array<Vec3, max_cell_edges> edge_area;    ///< oriented from local edge vertex a to b
+  std::array<Vec3, max_cell_edges> edge_area;  ///< oriented from local edge vertex a to b
+  /// Area moment sum_tri c_tri x S_tri of each edge's dual face (c the triangle centroid), with
+  /// the orientation of edge_area: the rigid-motion face speed is v.S + w.(M - x_0 x S).
+  std::array<Vec3, max_cell_edges> edge_moment;
   std::array<double, max_cell_vertices> volume;  ///< dual volume part of each local vertex
   std::array<double, 2 * 4 * max_cell_faces> sub_tet_volume;  ///< every decomposition tetrahedron
   int sub_tet_count = 0;

@@ -20,6 +20,7 @@ BoundaryMetrics marker_metrics(const Mesh& mesh, Index marker) {
   std::sort(b.vertices.begin(), b.vertices.end());
   b.vertices.erase(std::unique(b.vertices.begin(), b.vertices.end()), b.vertices.end());
   b.area.assign(b.vertices.size(), Vec3{});
+  b.moment.assign(b.vertices.size(), Vec3{});
   auto slot = [&](Index v) {
     return std::lower_bound(b.vertices.begin(), b.vertices.end(), v) - b.vertices.begin();
   };
@@ -32,8 +33,11 @@ BoundaryMetrics marker_metrics(const Mesh& mesh, Index marker) {
       const Vec3& p = mesh.point(v[k]);
       const Vec3& q = mesh.point(v[(k + 1) % n]);
       const Vec3 m = 0.5 * (p + q);
-      b.area[slot(v[k])] += 0.5 * cross(m - p, cf - p);
-      b.area[slot(v[(k + 1) % n])] += 0.5 * cross(q - m, cf - m);
+      const Vec3 sp = 0.5 * cross(m - p, cf - p), sq = 0.5 * cross(q - m, cf - m);
+      b.area[slot(v[k])] += sp;
+      b.area[slot(v[(k + 1) % n])] += sq;
+      b.moment[slot(v[k])] += cross((1.0 / 3.0) * (p + m + cf), sp);
+      b.moment[slot(v[(k + 1) % n])] += cross((1.0 / 3.0) * (m + q + cf), sq);
     }
   }
   return b;
@@ -55,6 +59,7 @@ MedianDual build_median_dual(const Mesh& mesh) {
     edge_slot_first[c + 1] =
         edge_slot_first[c] + static_cast<std::int64_t>(topology(mesh.cell_type(c)).edges.size());
   std::vector<Vec3> slot_area(static_cast<std::size_t>(edge_slot_first[ncell]));
+  std::vector<Vec3> slot_moment(slot_area.size());
   std::vector<double> slot_volume(mesh.cell_nodes().size());
   tbb::parallel_for(tbb::blocked_range<Index>(0, ncell, 1024), [&](const auto& r) {
     std::array<Vec3, max_cell_vertices> x;
@@ -64,8 +69,10 @@ MedianDual build_median_dual(const Mesh& mesh) {
       for (std::size_t k = 0; k < nodes.size(); ++k) x[k] = mesh.point(nodes[k]);
       const CellDual d = compute_cell_dual(type, std::span<const Vec3>(x.data(), nodes.size()));
       const auto e0 = static_cast<std::size_t>(edge_slot_first[c]);
-      for (std::size_t e = 0; e < topology(type).edges.size(); ++e)
+      for (std::size_t e = 0; e < topology(type).edges.size(); ++e) {
         slot_area[e0 + e] = d.edge_area[e];
+        slot_moment[e0 + e] = d.edge_moment[e];
+      }
       const auto v0 = static_cast<std::size_t>(mesh.cell_offsets()[c]);
       for (std::size_t k = 0; k < nodes.size(); ++k) slot_volume[v0 + k] = d.volume[k];
     }
@@ -75,6 +82,7 @@ MedianDual build_median_dual(const Mesh& mesh) {
   // volume and into the edges whose lower end it is. No two tasks write the same value, and the
   // order of every sum is fixed by the mesh alone.
   dual.edge_area.assign(dual.edges.size(), Vec3{});
+  dual.edge_moment.assign(dual.edges.size(), Vec3{});
   dual.volume.assign(npoint, 0.0);
   tbb::parallel_for(tbb::blocked_range<Index>(0, npoint, 2048), [&](const auto& r) {
     for (Index v = r.begin(); v != r.end(); ++v) {
@@ -89,9 +97,14 @@ MedianDual build_median_dual(const Mesh& mesh) {
           const int other =
               edges[e].a == local ? edges[e].b : (edges[e].b == local ? edges[e].a : -1);
           if (other < 0 || nodes[other] < v) continue;
-          const Vec3& s = slot_area[static_cast<std::size_t>(edge_slot_first[c]) + e];
+          const auto slot = static_cast<std::size_t>(edge_slot_first[c]) + e;
+          const Vec3& s = slot_area[slot];
+          const Vec3& mo = slot_moment[slot];
           // The slot is oriented local a -> b; the edge runs from v (lower) to the other end.
-          dual.edge_area[dual.edges.find(v, nodes[other])] += edges[e].a == local ? s : -s;
+          const Index edge = dual.edges.find(v, nodes[other]);
+          const bool forward = edges[e].a == local;
+          dual.edge_area[edge] += forward ? s : -s;
+          dual.edge_moment[edge] += forward ? mo : -mo;
         }
       }
       dual.volume[v] = volume;

@@ -16,12 +16,17 @@ struct BoundaryMetrics {
   std::string marker;
   std::vector<Index> vertices;  ///< ascending mesh vertex ids on this marker
   std::vector<Vec3> area;       ///< outward area vector of each vertex's share of the marker
+  std::vector<Vec3> moment;     ///< its area moment sum_tri c_tri x S_tri (rigid-motion fluxes)
 };
 
 struct MedianDual {
   EdgeList edges;
   std::vector<Vec3> edge_area;  ///< dual-face area vector of each edge, oriented from i to j
-  std::vector<double> volume;   ///< dual control volume of each vertex
+  /// Area moment sum_tri c_tri x S_tri of each dual face (c the sub-triangle's centroid), so that
+  /// the flux of a rigid velocity field v(x) = v0 + w x (x - x0) through the face is exactly
+  /// v0 . S + w . (M - x0 x S) (engine/motion/ale_face_speed.hpp).
+  std::vector<Vec3> edge_moment;
+  std::vector<double> volume;             ///< dual control volume of each vertex
   std::vector<BoundaryMetrics> boundary;  ///< one per mesh marker, in marker order
 };
 

@@ -41,7 +41,7 @@ struct TwoVertices {
     dual.edges.first = {0, 1, 1};
     dual.edge_area = {s};
     dual.volume = {1.2e-3, 0.9e-3};
-    dual.boundary.push_back({"far", {0, 1}, {-1.0 * s, s}});
+    dual.boundary.push_back({"far", {0, 1}, {-1.0 * s, s}, {Vec3{}, Vec3{}}});
     geometry =
         make_flow_geometry(points, dual, [](const std::string&) { return BoundaryKind::farfield; });
   }

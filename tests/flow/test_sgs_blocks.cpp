@@ -139,7 +139,7 @@ TEST(SgsSweeps, SingleVertexIsSolvedInOneSweep) {
   mesh::MedianDual dual;
   dual.edges.first = {0, 0};
   dual.volume = {1e-3};
-  dual.boundary.push_back({"far", {0}, {Vec3{0.01, 0.0, 0.0}}});
+  dual.boundary.push_back({"far", {0}, {Vec3{0.01, 0.0, 0.0}}, {Vec3{}}});
   const FlowGeometry g =
       make_flow_geometry(points, dual, [](const std::string&) { return BoundaryKind::farfield; });
   ASSERT_EQ(g.vertex_colours.colour_count(), 1);

@@ -64,7 +64,7 @@ TEST(PseudoTimeGraph, ReplaysTheSolverStagesBitwise) {
   EXPECT_EQ(std::memcmp(gb.primitive().data(), sb.primitive().data(), gb.primitive().size_bytes()),
             0);
   const std::vector<StageTiming> t = graph.stages().timings();
-  ASSERT_EQ(t.size(), 20u);
+  ASSERT_EQ(t.size(), 22u);
   for (const StageTiming& s : t) EXPECT_EQ(s.calls, 5) << s.name;
   const std::string dot = graph.stages().dot();
   EXPECT_NE(dot.find("store.lusgs_forward"), std::string::npos);
