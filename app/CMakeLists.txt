@@ -1,6 +1,6 @@
 # The `mtsflow` command line: a thin layer that parses, builds, runs and reports.
 add_library(mtsflow_app_core
-  flow_steady.cpp grid_module.cpp grids.cpp info_command.cpp logging.cpp mesh_command.cpp modal.cpp progress.cpp
+  flow_common.cpp flow_steady.cpp flow_unsteady.cpp grid_module.cpp grids.cpp info_command.cpp logging.cpp mesh_command.cpp modal.cpp progress.cpp
   report.cpp rigid_module.cpp rom_check.cpp rom_common.cpp rom_flutter.cpp rom_signal.cpp
   rom_train.cpp run_command.cpp structure_module.cpp)
 target_include_directories(mtsflow_app_core PUBLIC ${PROJECT_SOURCE_DIR})

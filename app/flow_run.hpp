@@ -6,6 +6,7 @@
 
 #include "app/grids.hpp"
 #include "engine/flow/flow_solver.hpp"
+#include "engine/flow/forces.hpp"
 #include "io/case/case.hpp"
 #include "io/vtk/field.hpp"
 
@@ -31,9 +32,29 @@ struct FlowFields {
 FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
                        double q_inf);
 
+/// Solver options from [flow] (the CFL is the ramp's start).
+flow::SolverOptions solver_options(const io::FlowSpec& f);
+
+/// Force and moment coefficients over every slip-wall marker.
+flow::Coefficients wall_coefficients(const io::FlowSpec& spec, const PreparedGrid& g,
+                                     const flow::FlowGeometry& geometry,
+                                     const flow::FlowSolver& solver, const flow::Prim& inf);
+
+/// surface_MARKER<suffix>.vtp with pressure, Cp and Mach for every slip wall; returns the files.
+std::vector<std::filesystem::path> write_wall_surfaces(const PreparedGrid& g,
+                                                       const flow::FlowGeometry& geometry,
+                                                       const FlowFields& f,
+                                                       const std::filesystem::path& folder,
+                                                       const std::string& suffix);
+
 /// Runs a steady flow (mode = "steady") on the first grid; writes into `out`. Returns the exit
 /// code. A non-physical state is a RunError (exit 2) after the last good state is written.
 int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
                     const std::filesystem::path& out, const std::filesystem::path& dump_graph);
+
+/// Runs an unsteady flow (mode = "unsteady"): dual time stepping over the case's [time] steps,
+/// the first grid moving with its prescribed motion.
+int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
+                      const std::filesystem::path& out, const std::filesystem::path& dump_graph);
 
 }  // namespace mtsflow::app

@@ -23,71 +23,6 @@
 
 namespace mtsflow::app {
 
-namespace {
-
-flow::BoundaryKind parse_kind(const std::string& k) {
-  if (k == "farfield") return flow::BoundaryKind::farfield;
-  if (k == "slip_wall") return flow::BoundaryKind::slip_wall;
-  return flow::BoundaryKind::symmetry;
-}
-
-flow::SolverOptions solver_options(const io::FlowSpec& f) {
-  flow::SolverOptions o;
-  o.residual.scheme = flow::parse_flux_scheme(f.flux, "flow.flux");
-  o.residual.parameters.ausm_up_mach_inf = f.mach;
-  o.second_order = f.second_order;
-  o.gradient = f.gradient == "green_gauss" ? flow::GradientKind::green_gauss
-                                           : flow::GradientKind::least_squares;
-  o.limiter.kind = f.limiter == "none"              ? flow::LimiterKind::none
-                   : f.limiter == "barth_jespersen" ? flow::LimiterKind::barth_jespersen
-                                                    : flow::LimiterKind::venkatakrishnan;
-  o.limiter.venkat_k = f.venkat_k;
-  o.cfl = f.cfl_start;
-  o.omega = f.lusgs_omega;
-  o.implicit = flow::parse_implicit_scheme(f.implicit, "flow.implicit");
-  o.sgs_sweeps = f.sgs_sweeps;
-  return o;
-}
-
-}  // namespace
-
-flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
-  const io::FlowSpec& f = *c.flow;
-  std::string markers;
-  for (const mesh::BoundaryMetrics& b : g.dual.boundary) markers += " '" + b.marker + "'";
-  for (const io::FlowSpec::Boundary& b : f.boundary) {
-    bool found = false;
-    for (const mesh::BoundaryMetrics& m : g.dual.boundary) found = found || m.marker == b.marker;
-    if (!found)
-      throw InputError(
-          fmt::format("{}: [[flow.boundary]] marker '{}' is not a marker of grid "
-                      "'{}' (its markers:{})",
-                      c.file.string(), b.marker, g.grid.name, markers));
-  }
-  return flow::make_flow_geometry(g.grid.mesh.points(), g.dual, [&](const std::string& name) {
-    for (const io::FlowSpec::Boundary& b : f.boundary)
-      if (b.marker == name) return parse_kind(b.kind);
-    throw InputError(
-        fmt::format("{}: marker '{}' of grid '{}' has no [[flow.boundary]] entry "
-                    "(give it kind = \"farfield\", \"slip_wall\" or \"symmetry\")",
-                    c.file.string(), name, g.grid.name));
-  });
-}
-
-FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
-                       double q_inf) {
-  FlowFields f;
-  for (const flow::State5& x : w) {
-    const flow::Prim p = flow::prim_from_array(x);
-    f.density.push_back(p.rho);
-    f.velocity.insert(f.velocity.end(), {p.u.x, p.u.y, p.u.z});
-    f.pressure.push_back(p.p);
-    f.mach.push_back(flow::mach(gas, p));
-    f.cp.push_back((p.p - p_inf) / q_inf);
-  }
-  return f;
-}
-
 int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
                     const std::filesystem::path& out, const std::filesystem::path& dump_graph) {
   const io::FlowSpec& spec = *c.flow;
@@ -110,20 +45,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       geometry.edge_colours.colour_count(), geometry.vertex_colours.colour_count(), spec.mach,
       spec.angle_of_attack_deg, spec.flux, spec.second_order ? "second" : "first", spec.implicit);
 
-  std::vector<std::size_t> walls;
-  for (std::size_t m = 0; m < geometry.marker_kind.size(); ++m)
-    if (geometry.marker_kind[m] == flow::BoundaryKind::slip_wall) walls.push_back(m);
-  const auto loads = [&] {
-    flow::Loads total;
-    for (std::size_t m : walls) {
-      const flow::Loads l = flow::pressure_loads(g.dual.boundary[m], geometry.points,
-                                                 solver.primitive(), inf.p, spec.moment_centre_m);
-      total.force_n += l.force_n;
-      total.moment_n_m += l.moment_n_m;
-    }
-    return flow::coefficients(total, q_inf, spec.reference_area_m2, spec.reference_length_m,
-                              spec.angle_of_attack_deg, spec.sideslip_deg);
-  };
+  const auto loads = [&] { return wall_coefficients(spec, g, geometry, solver, inf); };
 
   io::History history =
       io::History::create((out / "history.h5").string(), {{"residual_rho", "kg/(m^3 s)"},
@@ -173,21 +95,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   for (std::size_t v = 0; v < f.density.size(); ++v)
     f.residual.push_back(solver.residual()[v][0] / g.dual.volume[v]);
   io::write_vtu(out / "solution.vtu", g.grid.mesh, f.point_fields());
-  for (std::size_t m : walls) {
-    const mesh::Index marker = g.grid.mesh.find_marker(g.dual.boundary[m].marker);
-    const std::vector<mesh::Index> vs = io::marker_vertices(g.grid.mesh, marker);
-    FlowFields s;
-    for (mesh::Index v : vs) {
-      const auto i = static_cast<std::size_t>(v);
-      s.pressure.push_back(f.pressure[i]);
-      s.cp.push_back(f.cp[i]);
-      s.mach.push_back(f.mach[i]);
-    }
-    const std::vector<io::Field> fields{
-        {"pressure", 1, s.pressure}, {"cp", 1, s.cp}, {"mach", 1, s.mach}};
-    io::write_vtp(out / fmt::format("surface_{}.vtp", g.dual.boundary[m].marker), g.grid.mesh,
-                  marker, fields);
-  }
+  write_wall_surfaces(g, geometry, f, out, "");
   io::CheckpointData data;
   data.integers["iteration"] = {it};
   data.strings["case"] = c.name;

@@ -5,7 +5,7 @@
 
 #include "app/run_module.hpp"
 #include "engine/core/error.hpp"
-#include "engine/motion/rigid_motion.hpp"
+#include "engine/motion/prescribed_motion.hpp"
 #include "io/vtk/pvd_series.hpp"
 #include "io/vtk/vtu_writer.hpp"
 
@@ -33,11 +33,10 @@ void measure(const PreparedGrid& g, GridState& s) {
 std::vector<double> grid_velocity(const PreparedGrid& g, double time_s) {
   const mesh::Mesh& m = g.grid.mesh;
   std::vector<double> w(3 * static_cast<std::size_t>(m.point_count()), 0.0);
-  if (g.grid.motion != mesh::MotionKind::rigid) return w;
-  const mesh::RigidMotion& r = g.grid.rigid;
-  const Vec3 c = r.centre_m + time_s * r.velocity_m_per_s;
+  if (!motion::moves(g.grid)) return w;
+  const motion::RigidVelocity r = motion::grid_velocity(g.grid, time_s);
   for (mesh::Index v = 0; v < m.point_count(); ++v) {
-    const Vec3 u = r.velocity_m_per_s + cross(r.angular_velocity_rad_per_s, m.point(v) - c);
+    const Vec3 u = r.at(m.point(v));
     w[3 * v] = u.x;
     w[3 * v + 1] = u.y;
     w[3 * v + 2] = u.z;
@@ -79,10 +78,10 @@ class GridModule final : public RunModule {
   std::vector<graph::StageGraph::StageId> add_stages(graph::StageGraph& g) override {
     std::vector<graph::StageGraph::StageId> done;
     for (std::size_t k = 0; k < grids_.size(); ++k) {
-      if (grids_[k].grid.motion != mesh::MotionKind::rigid) continue;
+      if (!motion::moves(grids_[k].grid)) continue;
       const auto move = g.add("move " + grids_[k].grid.name, [this, k] {
-        motion::apply_rigid_motion(grids_[k].grid.rigid, state_[k].x0, clock_.time_s,
-                                   grids_[k].grid.mesh.points());
+        motion::move_grid(grids_[k].grid, state_[k].x0, clock_.time_s,
+                          grids_[k].grid.mesh.points());
       });
       done.push_back(g.add("metrics " + grids_[k].grid.name,
                            [this, k] {

@@ -55,6 +55,7 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
                        "or [rigid]); the coupled schedule comes later");
     std::vector<PreparedGrid> grids = build_grids(c, out / "mesh", {out / "cache", options.level});
     fmt::print("{}", grid_table(grids));
+    if (c.flow->mode == "unsteady") return unsteady_flow_run(c, grids, out, options.dump_graph);
     return steady_flow_run(c, grids, out, options.dump_graph);
   }
   if (!c.grids.empty()) {

@@ -1,6 +1,8 @@
 add_library(mtsflow_engine
   mesh/box_mesh.cpp
   motion/ale_face_speed.cpp
+  motion/deformation.cpp
+  motion/prescribed_motion.cpp
   motion/rigid_motion.cpp
   mesh/cell_dual.cpp
   mesh/colouring.cpp
@@ -9,6 +11,7 @@ add_library(mtsflow_engine
   mesh/mesh.cpp
   mesh/quality.cpp
   mesh/renumber.cpp
+  mesh/swept_volume.cpp
   mesh/topology.cpp
   mesh/vertex_graph.cpp
 )

@@ -9,7 +9,7 @@
 
 namespace mtsflow::mesh {
 
-enum class MotionKind { fixed, rigid };
+enum class MotionKind { fixed, rigid, pitch };
 
 /// Prescribed rigid motion of a component grid: translation at constant velocity and rotation at
 /// constant angular velocity about a centre that moves with the grid.
@@ -19,11 +19,21 @@ struct RigidMotion {
   Vec3 centre_m;
 };
 
+/// Prescribed harmonic pitching of a component grid: a rotation by
+/// theta(t) = amplitude sin(2 pi f t) about the axis through the (fixed) centre.
+struct PitchMotion {
+  Vec3 axis{0.0, 1.0, 0.0};  ///< unit vector
+  Vec3 centre_m;
+  double amplitude_rad = 0.0;
+  double frequency_hz = 0.0;
+};
+
 struct ComponentGrid {
   std::string name;
   Mesh mesh;
   MotionKind motion = MotionKind::fixed;
   RigidMotion rigid;
+  PitchMotion pitch;
 };
 
 struct Domain {

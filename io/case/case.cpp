@@ -117,6 +117,13 @@ void check_grids(const toml::table& doc, const fs::path& folder, Problems& probl
                          std::to_string(it->second) + "])");
       }
     }
+    if (const auto* axis = (*grid)["motion"]["axis"].as_array(); axis && axis->size() == 3) {
+      double length2 = 0.0;
+      for (const toml::node& a : *axis) length2 += a.value_or(0.0) * a.value_or(0.0);
+      if (!(length2 > 0.0))
+        problems.add(schema::position(axis->source()),
+                     "key '" + path + ".motion.axis': expected a non-zero vector, found zero");
+    }
     const auto* mesh = grid->get_as<toml::table>("mesh");
     const auto source = mesh ? (*mesh)["source"].value<std::string>() : std::nullopt;
     if (!source) continue;
@@ -161,6 +168,15 @@ GridSpec read_grid(const toml::table& g, const fs::path& folder) {
   grid.rigid.angular_velocity_rad_per_s =
       vec3(motion["angular_velocity_rad_per_s"].node()).value_or(Vec3{});
   grid.rigid.centre_m = vec3(motion["centre_m"].node()).value_or(Vec3{});
+  if (grid.motion == mesh::MotionKind::pitch) {
+    const Vec3 axis = vec3(motion["axis"].node()).value_or(Vec3{0.0, 1.0, 0.0});
+    grid.pitch.axis = norm(axis) > 0.0 ? (1.0 / norm(axis)) * axis : Vec3{0.0, 1.0, 0.0};
+    grid.pitch.centre_m = grid.rigid.centre_m;
+    grid.pitch.amplitude_rad =
+        motion["amplitude_deg"].value_or(0.0) * 3.14159265358979323846 / 180.0;
+    grid.pitch.frequency_hz = motion["frequency_hz"].value_or(0.0);
+    grid.rigid.centre_m = Vec3{};
+  }
   return grid;
 }
 
@@ -231,6 +247,10 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     fl.cfl_ramp_iterations = f["cfl_ramp_iterations"].value_or(fl.cfl_ramp_iterations);
     fl.lusgs_omega = f["lusgs_omega"].value_or(fl.lusgs_omega);
     fl.implicit = f["implicit"].value_or(fl.implicit);
+    fl.mode = f["mode"].value_or(fl.mode);
+    fl.time_scheme = f["time_scheme"].value_or(fl.time_scheme);
+    fl.inner_iterations = static_cast<int>(f["inner_iterations"].value_or(std::int64_t{50}));
+    fl.inner_orders = f["inner_orders"].value_or(fl.inner_orders);
     fl.sgs_sweeps = static_cast<int>(f["sgs_sweeps"].value_or(std::int64_t{1}));
     fl.max_iterations = f["max_iterations"].value_or(fl.max_iterations);
     fl.residual_orders = f["residual_orders"].value_or(fl.residual_orders);

@@ -42,6 +42,7 @@ struct GridSpec {
   MeshSpec mesh;
   mesh::MotionKind motion = mesh::MotionKind::fixed;
   mesh::RigidMotion rigid;  ///< zero unless motion = rigid
+  mesh::PitchMotion pitch;  ///< unless motion = pitch: zero amplitude
 };
 
 /// [structure]: the carrier wing's modal model and its release from a static load.
@@ -80,6 +81,9 @@ struct FlowSpec {
   double pressure_pa = 101325.0, temperature_K = 288.15;
   std::string flux = "roe", gradient = "least_squares", limiter = "venkatakrishnan";
   std::string implicit = "lusgs";
+  std::string mode = "steady", time_scheme = "bdf2";
+  int inner_iterations = 50;
+  double inner_orders = 3.0;
   int sgs_sweeps = 1;
   bool second_order = true;
   double venkat_k = 5.0, cfl = 50.0, cfl_start = 5.0, lusgs_omega = 1.5;

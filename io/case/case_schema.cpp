@@ -78,8 +78,16 @@ schema::Key make_case_schema() {
             .default_to(zero).when("kind", rigid),
         float_array("angular_velocity_rad_per_s", 3, "rad/s", "Constant angular velocity.")
             .default_to(zero).when("kind", rigid),
-        float_array("centre_m", 3, "m", "Centre of rotation at t = 0; it moves with the grid.")
-            .default_to(zero).when("kind", rigid),
+        float_array("centre_m", 3, "m", "Centre of rotation at t = 0; it moves with the grid "
+                    "(rigid) or stays (pitch).")
+            .default_to(zero).when("kind", {"rigid", "pitch"}),
+        float_array("axis", 3, "", "Pitch axis (normalised; CFD axes, y: nose-up for positive "
+                    "angles).").default_to(std::vector<double>{0.0, 1.0, 0.0})
+            .when("kind", {"pitch"}),
+        floating("amplitude_deg", "deg", "Pitch amplitude: theta(t) = amplitude sin(2 pi f t).")
+            .in_range(0.0, 45.0).required().when("kind", {"pitch"}),
+        floating("frequency_hz", "Hz", "Pitch frequency f.").at_least(0.0).required()
+            .when("kind", {"pitch"}),
       }),
     }),
     table("geometry", "The reference case's geometry (AGARD 445.6 wing and delta-wing store, "
@@ -129,10 +137,17 @@ schema::Key make_case_schema() {
     }),
     table("flow", "Inviscid compressible flow on the median dual (paper section 2.2, "
           "docs/theory/flow-solver.md). Steady: pseudo-time iterations with local time steps "
-          "until the residual has dropped `residual_orders` or `max_iterations` are done. The "
-          "flow is solved on the case's first grid.", {
-      one_of("mode", {"steady"}, "Steady flow (unsteady dual time stepping comes with the ALE "
-             "solver).").default_to("steady"),
+          "until the residual has dropped `residual_orders` or `max_iterations` are done. "
+          "Unsteady: dual time stepping. The flow is solved on the case's first grid.", {
+      one_of("mode", {"steady", "unsteady"}, "Steady flow, or unsteady flow by dual time "
+             "stepping over the case's [time] steps (the first grid moving with its motion).")
+          .default_to("steady"),
+      one_of("time_scheme", {"bdf2", "bdf1"}, "Physical time scheme of unsteady flow.")
+          .default_to("bdf2").when("mode", {"unsteady"}),
+      integer("inner_iterations", "", "Pseudo-time iterations per physical step at most.")
+          .at_least(1).default_to(std::int64_t{50}).when("mode", {"unsteady"}),
+      floating("inner_orders", "", "Residual drop that ends a physical step's iterations.")
+          .above(0.0).default_to(3.0).when("mode", {"unsteady"}),
       floating("mach", "", "Free-stream Mach number.").above(0.0).required(),
       floating("angle_of_attack_deg", "deg", "Angle of attack: the stream turns from +x "
                "towards +z.").in_range(-90.0, 90.0).default_to(0.0),
@@ -164,10 +179,11 @@ schema::Key make_case_schema() {
           .default_to(std::int64_t{1}).when("implicit", {"sgs"}),
       floating("lusgs_omega", "", "Factor omega on the spectral radius in the implicit "
                "operator (>= 1).").at_least(1.0).default_to(1.5),
-      integer("max_iterations", "", "Iteration limit.").at_least(1)
-          .default_to(std::int64_t{2000}),
+      integer("max_iterations", "", "Iteration limit (steady).").at_least(1)
+          .default_to(std::int64_t{2000}).when("mode", {"steady"}),
       floating("residual_orders", "", "Stop when the density residual has dropped this many "
-               "orders of magnitude.").above(0.0).default_to(8.0),
+               "orders of magnitude (steady).").above(0.0).default_to(8.0)
+          .when("mode", {"steady"}),
       floating("reference_area_m2", "m^2", "Reference area of the force coefficients.")
           .above(0.0).default_to(1.0),
       floating("reference_length_m", "m", "Reference length of the moment coefficients.")

@@ -29,9 +29,10 @@ inline constexpr std::array<NamedValue<mesh::BoxPattern>, 5> box_pattern_names{{
     {"mixed", mesh::BoxPattern::mixed},
 }};
 
-inline constexpr std::array<NamedValue<mesh::MotionKind>, 2> motion_kind_names{{
+inline constexpr std::array<NamedValue<mesh::MotionKind>, 3> motion_kind_names{{
     {"fixed", mesh::MotionKind::fixed},
     {"rigid", mesh::MotionKind::rigid},
+    {"pitch", mesh::MotionKind::pitch},
 }};
 
 /// The root table of a case file.

@@ -1,4 +1,4 @@
 mtsflow_add_test(test_mesh
   SOURCES test_cell_dual.cpp test_median_dual.cpp test_renumber_colouring.cpp test_quality.cpp
-          test_topology.cpp test_vertex_graph.cpp
+          test_topology.cpp test_vertex_graph.cpp test_swept_volume.cpp
   LIBS mtsflow_engine)

@@ -1,1 +1,3 @@
-mtsflow_add_test(test_motion SOURCES test_rigid_motion.cpp test_ale_face_speed.cpp LIBS mtsflow_engine)
+mtsflow_add_test(test_motion
+  SOURCES test_rigid_motion.cpp test_ale_face_speed.cpp test_deformation.cpp
+  LIBS mtsflow_engine)

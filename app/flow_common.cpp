@@ -1,0 +1,120 @@
+// Shared by the steady and unsteady flow runs: boundary kinds, solver options from [flow], force
+// coefficients over the slip walls, ParaView fields and surfaces.
+#include <fmt/core.h>
+
+#include "app/flow_run.hpp"
+#include "engine/core/error.hpp"
+#include "engine/flow/forces.hpp"
+#include "engine/flow/freestream.hpp"
+#include "io/vtk/vtp_writer.hpp"
+
+namespace mtsflow::app {
+
+namespace {
+
+flow::BoundaryKind parse_kind(const std::string& k) {
+  if (k == "farfield") return flow::BoundaryKind::farfield;
+  if (k == "slip_wall") return flow::BoundaryKind::slip_wall;
+  return flow::BoundaryKind::symmetry;
+}
+
+}  // namespace
+
+flow::SolverOptions solver_options(const io::FlowSpec& f) {
+  flow::SolverOptions o;
+  o.residual.scheme = flow::parse_flux_scheme(f.flux, "flow.flux");
+  o.residual.parameters.ausm_up_mach_inf = f.mach;
+  o.second_order = f.second_order;
+  o.gradient = f.gradient == "green_gauss" ? flow::GradientKind::green_gauss
+                                           : flow::GradientKind::least_squares;
+  o.limiter.kind = f.limiter == "none"              ? flow::LimiterKind::none
+                   : f.limiter == "barth_jespersen" ? flow::LimiterKind::barth_jespersen
+                                                    : flow::LimiterKind::venkatakrishnan;
+  o.limiter.venkat_k = f.venkat_k;
+  o.cfl = f.cfl_start;
+  o.omega = f.lusgs_omega;
+  o.implicit = flow::parse_implicit_scheme(f.implicit, "flow.implicit");
+  o.sgs_sweeps = f.sgs_sweeps;
+  return o;
+}
+
+flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
+  const io::FlowSpec& f = *c.flow;
+  std::string markers;
+  for (const mesh::BoundaryMetrics& b : g.dual.boundary) markers += " '" + b.marker + "'";
+  for (const io::FlowSpec::Boundary& b : f.boundary) {
+    bool found = false;
+    for (const mesh::BoundaryMetrics& m : g.dual.boundary) found = found || m.marker == b.marker;
+    if (!found)
+      throw InputError(
+          fmt::format("{}: [[flow.boundary]] marker '{}' is not a marker of grid "
+                      "'{}' (its markers:{})",
+                      c.file.string(), b.marker, g.grid.name, markers));
+  }
+  return flow::make_flow_geometry(g.grid.mesh.points(), g.dual, [&](const std::string& name) {
+    for (const io::FlowSpec::Boundary& b : f.boundary)
+      if (b.marker == name) return parse_kind(b.kind);
+    throw InputError(
+        fmt::format("{}: marker '{}' of grid '{}' has no [[flow.boundary]] entry "
+                    "(give it kind = \"farfield\", \"slip_wall\" or \"symmetry\")",
+                    c.file.string(), name, g.grid.name));
+  });
+}
+
+FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
+                       double q_inf) {
+  FlowFields f;
+  for (const flow::State5& x : w) {
+    const flow::Prim p = flow::prim_from_array(x);
+    f.density.push_back(p.rho);
+    f.velocity.insert(f.velocity.end(), {p.u.x, p.u.y, p.u.z});
+    f.pressure.push_back(p.p);
+    f.mach.push_back(flow::mach(gas, p));
+    f.cp.push_back((p.p - p_inf) / q_inf);
+  }
+  return f;
+}
+
+flow::Coefficients wall_coefficients(const io::FlowSpec& spec, const PreparedGrid& g,
+                                     const flow::FlowGeometry& geometry,
+                                     const flow::FlowSolver& solver, const flow::Prim& inf) {
+  flow::Loads total;
+  for (std::size_t m = 0; m < geometry.marker_kind.size(); ++m) {
+    if (geometry.marker_kind[m] != flow::BoundaryKind::slip_wall) continue;
+    const flow::Loads l = flow::pressure_loads(g.dual.boundary[m], geometry.points,
+                                               solver.primitive(), inf.p, spec.moment_centre_m);
+    total.force_n += l.force_n;
+    total.moment_n_m += l.moment_n_m;
+  }
+  return flow::coefficients(total, flow::dynamic_pressure(inf), spec.reference_area_m2,
+                            spec.reference_length_m, spec.angle_of_attack_deg, spec.sideslip_deg);
+}
+
+std::vector<std::filesystem::path> write_wall_surfaces(const PreparedGrid& g,
+                                                       const flow::FlowGeometry& geometry,
+                                                       const FlowFields& f,
+                                                       const std::filesystem::path& folder,
+                                                       const std::string& suffix) {
+  std::vector<std::filesystem::path> written;
+  for (std::size_t m = 0; m < geometry.marker_kind.size(); ++m) {
+    if (geometry.marker_kind[m] != flow::BoundaryKind::slip_wall) continue;
+    const mesh::Index marker = g.grid.mesh.find_marker(g.dual.boundary[m].marker);
+    const std::vector<mesh::Index> vs = io::marker_vertices(g.grid.mesh, marker);
+    FlowFields s;
+    for (mesh::Index v : vs) {
+      const auto i = static_cast<std::size_t>(v);
+      s.pressure.push_back(f.pressure[i]);
+      s.cp.push_back(f.cp[i]);
+      s.mach.push_back(f.mach[i]);
+    }
+    const std::vector<io::Field> fields{
+        {"pressure", 1, s.pressure}, {"cp", 1, s.cp}, {"mach", 1, s.mach}};
+    const std::filesystem::path file =
+        folder / fmt::format("surface_{}{}.vtp", g.dual.boundary[m].marker, suffix);
+    io::write_vtp(file, g.grid.mesh, marker, fields);
+    written.push_back(file);
+  }
+  return written;
+}
+
+}  // namespace mtsflow::app

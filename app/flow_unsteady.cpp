@@ -1,0 +1,145 @@
+// An unsteady flow run (`mtsflow run` on a case with [flow] mode = "unsteady"): dual time
+// stepping (BDF1/BDF2) over the case's [time] steps on the first grid, which moves with its
+// prescribed motion (the dual, the ALE face speeds and the cached gradient geometry are rebuilt
+// every physical step). Each physical step: store level n, move the grid to t^(n+1), then
+// pseudo-time iterations through the pseudo-time graph until the residual has dropped
+// inner_orders or inner_iterations are done. History per physical step: force coefficients,
+// pitch angle, inner iterations and drop; solution and surface series (.pvd).
+#include <fmt/core.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "app/flow_run.hpp"
+#include "app/progress.hpp"
+#include "engine/core/error.hpp"
+#include "engine/flow/freestream.hpp"
+#include "engine/motion/prescribed_motion.hpp"
+#include "graph/pseudo_time_graph.hpp"
+#include "io/hdf5/checkpoint.hpp"
+#include "io/hdf5/history.hpp"
+#include "io/vtk/pvd_series.hpp"
+#include "io/vtk/vtu_writer.hpp"
+
+namespace mtsflow::app {
+
+int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
+                      const std::filesystem::path& out, const std::filesystem::path& dump_graph) {
+  const io::FlowSpec& spec = *c.flow;
+  PreparedGrid& g = grids.front();
+  const flow::Gas gas;
+  const flow::Prim inf =
+      flow::freestream_state(gas, {spec.mach, spec.angle_of_attack_deg, spec.sideslip_deg,
+                                   spec.pressure_pa, spec.temperature_K});
+  const double q_inf = flow::dynamic_pressure(inf);
+  flow::FlowGeometry geometry = flow_geometry(c, g);
+  flow::SolverOptions options = solver_options(spec);
+  options.time = spec.time_scheme == "bdf1" ? flow::TimeScheme::bdf1 : flow::TimeScheme::bdf2;
+  options.physical_step_s = c.step_s;
+  options.cfl = spec.cfl;
+  flow::FlowSolver solver(gas, geometry, inf, options);
+  graph::PseudoTimeGraph iteration({{g.grid.name, &solver}});
+  const bool moving = motion::moves(g.grid);
+  const std::vector<Vec3> x0(g.grid.mesh.points().begin(), g.grid.mesh.points().end());
+  const auto place = [&](double t) {
+    if (!moving) return;
+    motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
+    g.dual = mesh::build_median_dual(g.grid.mesh);
+    motion::rigid_face_speeds(g.dual, g.grid.mesh.points(), motion::grid_velocity(g.grid, t),
+                              geometry.edge_face_speed, geometry.boundary_face_speed,
+                              geometry.vertex_velocity);
+    solver.geometry_changed();
+  };
+  place(0.0);
+  spdlog::info(
+      "unsteady flow on '{}': {} vertices, {} steps of {} s ({}), {} grid, up to {} "
+      "inner iterations or {} orders per step",
+      g.grid.name, geometry.vertex_count(), c.steps, c.step_s, spec.time_scheme,
+      moving ? "moving" : "fixed", spec.inner_iterations, spec.inner_orders);
+
+  io::History history =
+      io::History::create((out / "history.h5").string(), {{"cl", ""},
+                                                          {"cd", ""},
+                                                          {"cs", ""},
+                                                          {"cm", ""},
+                                                          {"pitch_deg", "deg"},
+                                                          {"inner_iterations", ""},
+                                                          {"inner_drop_orders", ""}});
+  io::PvdSeries volume_series(out / "solution.pvd"), surface_series(out / "surface.pvd");
+  const auto snapshot = [&](std::int64_t step, double t) {
+    const FlowFields f = flow_fields(gas, solver.primitive(), inf.p, q_inf);
+    const std::filesystem::path vtu =
+        out / "solution" / fmt::format("{}_{:06d}.vtu", g.grid.name, step);
+    io::write_vtu(vtu, g.grid.mesh, f.point_fields());
+    volume_series.add(t, 0, vtu);
+    volume_series.write();
+    int part = 0;
+    for (const auto& file :
+         write_wall_surfaces(g, geometry, f, out / "solution", fmt::format("_{:06d}", step)))
+      surface_series.add(t, part++, file);
+    surface_series.write();
+  };
+  const auto pitch_deg = [&](double t) {
+    return g.grid.motion == mesh::MotionKind::pitch
+               ? motion::pitch_angle(g.grid.pitch, t) * 180.0 / std::numbers::pi
+               : 0.0;
+  };
+  const auto record = [&](std::int64_t step, double t, double inner, double drop) {
+    const flow::Coefficients k = wall_coefficients(spec, g, geometry, solver, inf);
+    history.append(step, t,
+                   std::vector<double>{k.lift, k.drag, k.side, k.pitch, pitch_deg(t), inner, drop});
+  };
+  record(0, 0.0, 0.0, 0.0);
+  snapshot(0, 0.0);
+  Progress progress("unsteady flow", c.steps, "steps");
+  long total_inner = 0, unconverged = 0;
+  for (std::int64_t n = 1; n <= c.steps; ++n) {
+    const double t = static_cast<double>(n) * c.step_s;
+    solver.begin_physical_step();
+    place(t);
+    double first = 0.0, norm = 0.0;
+    int k = 0;
+    while (k < spec.inner_iterations) {
+      norm = iteration.run().front();
+      if (k++ == 0) first = norm;
+      if (first > 0.0 && norm <= first * std::pow(10.0, -spec.inner_orders)) break;
+    }
+    const double drop = first > 0.0 && norm > 0.0 ? std::log10(first / norm) : 0.0;
+    if (drop < spec.inner_orders) ++unconverged;
+    total_inner += k;
+    record(n, t, k, drop);
+    if (n % c.write_every_steps == 0 || n == c.steps) snapshot(n, t);
+    progress.update(n);
+  }
+  progress.finish();
+  history.close();
+  io::CheckpointData data;
+  data.integers["step"] = {c.steps};
+  data.reals["time_s"] = {static_cast<double>(c.steps) * c.step_s};
+  data.strings["case"] = c.name;
+  std::vector<double> state;
+  for (const flow::State5& x : solver.conservative()) state.insert(state.end(), x.begin(), x.end());
+  data.reals["flow/" + g.grid.name + "/conservative"] = state;
+  io::write_checkpoint((out / "checkpoint.h5").string(), data);
+  std::ofstream(dump_graph.empty() ? out / "flow_graph.dot" : dump_graph)
+      << iteration.stages().dot();
+  fmt::print("{:<28} {:>8} {:>10}\n", "stage", "calls", "time s");
+  for (const graph::StageTiming& t : iteration.stages().timings())
+    fmt::print("{:<28} {:>8} {:>10.3f}\n", t.name, t.calls, t.seconds);
+  const flow::Coefficients k = wall_coefficients(spec, g, geometry, solver, inf);
+  const std::string report = fmt::format(
+      "unsteady flow '{}' on grid '{}' ({} vertices): {} steps of {} s, {:.1f} inner iterations "
+      "per step, {} steps short of {} orders\nfinal CL = {:.6f}  CD = {:.6f}  CM = {:.6f}\n",
+      c.name, g.grid.name, geometry.vertex_count(), c.steps, c.step_s,
+      static_cast<double>(total_inner) / static_cast<double>(c.steps), unconverged,
+      spec.inner_orders, k.lift, k.drag, k.pitch);
+  fmt::print("{}", report);
+  std::ofstream(out / "report.txt") << report;
+  spdlog::info("wrote {}, solution.pvd, surface.pvd, checkpoint.h5, report.txt in {}",
+               history.path(), out.string());
+  return 0;
+}
+
+}  // namespace mtsflow::app

@@ -1,0 +1,56 @@
+#include "engine/motion/prescribed_motion.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/motion/rigid_motion.hpp"
+
+namespace mtsflow::motion {
+
+bool moves(const mesh::ComponentGrid& grid) {
+  return grid.motion != mesh::MotionKind::fixed;
+}
+
+double pitch_angle(const mesh::PitchMotion& p, double time_s) {
+  return p.amplitude_rad * std::sin(2.0 * std::numbers::pi * p.frequency_hz * time_s);
+}
+
+void move_grid(const mesh::ComponentGrid& grid, std::span<const Vec3> x0, double time_s,
+               std::span<Vec3> x) {
+  switch (grid.motion) {
+    case mesh::MotionKind::fixed:
+      std::copy(x0.begin(), x0.end(), x.begin());
+      return;
+    case mesh::MotionKind::rigid:
+      apply_rigid_motion(grid.rigid, x0, time_s, x);
+      return;
+    case mesh::MotionKind::pitch: {
+      const mesh::PitchMotion& p = grid.pitch;
+      const Vec3 phi = pitch_angle(p, time_s) * p.axis;
+      tbb::parallel_for(std::size_t{0}, x0.size(), [&](std::size_t i) {
+        x[i] = p.centre_m + rotate(phi, x0[i] - p.centre_m);
+      });
+      return;
+    }
+  }
+}
+
+RigidVelocity grid_velocity(const mesh::ComponentGrid& grid, double time_s) {
+  switch (grid.motion) {
+    case mesh::MotionKind::fixed:
+      return {};
+    case mesh::MotionKind::rigid:
+      return {grid.rigid.velocity_m_per_s, grid.rigid.angular_velocity_rad_per_s,
+              rigid_position(grid.rigid, grid.rigid.centre_m, time_s)};
+    case mesh::MotionKind::pitch: {
+      const mesh::PitchMotion& p = grid.pitch;
+      const double w = 2.0 * std::numbers::pi * p.frequency_hz;
+      return {Vec3{}, (p.amplitude_rad * w * std::cos(w * time_s)) * p.axis, p.centre_m};
+    }
+  }
+  return {};
+}
+
+}  // namespace mtsflow::motion

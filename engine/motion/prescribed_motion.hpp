@@ -1,0 +1,28 @@
+#pragma once
+// The prescribed motion of a component grid, whatever its kind: constant rigid motion
+// (rigid_motion.hpp) or harmonic pitching, theta(t) = theta_a sin(2 pi f t) about a fixed axis
+// through a centre c:
+//   x(t) = c + R(theta(t) e) (x0 - c),   w(t) = theta_a 2 pi f cos(2 pi f t) e,   v(x) = w x (x -
+//   c).
+// Both are rigid, so the ALE face speeds follow from rigid_face_speeds (ale_face_speed.hpp).
+#include <span>
+
+#include "engine/mesh/domain.hpp"
+#include "engine/motion/ale_face_speed.hpp"
+
+namespace mtsflow::motion {
+
+/// True for every kind but fixed.
+bool moves(const mesh::ComponentGrid& grid);
+
+/// Moves every point from its position at t = 0 (x0) to its position at time t (x).
+void move_grid(const mesh::ComponentGrid& grid, std::span<const Vec3> x0, double time_s,
+               std::span<Vec3> x);
+
+/// The grid's rigid velocity field at time t (zero for a fixed grid).
+RigidVelocity grid_velocity(const mesh::ComponentGrid& grid, double time_s);
+
+/// The pitch angle theta(t) of a pitching grid, rad.
+double pitch_angle(const mesh::PitchMotion& p, double time_s);
+
+}  // namespace mtsflow::motion

@@ -1,0 +1,106 @@
+// The analytic box deformation: the box's faces stay put, the centre moves along the bulge's
+// direction, the twist turns the displacement's direction in space, the velocity is the time
+// derivative of the position, the displacement gradient stays under its bound, and a perturbed
+// mixed grid deformed with it keeps every cell valid over a whole cycle.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/mesh/box_mesh.hpp"
+#include "engine/mesh/quality.hpp"
+#include "engine/motion/deformation.hpp"
+
+namespace mtsflow::motion {
+namespace {
+
+BoxDeformation deformation() {
+  BoxDeformation d;
+  d.min_m = {-0.5, 0.0, 1.0};
+  d.max_m = {1.5, 1.2, 1.9};
+  d.amplitude_m = 0.05;
+  d.angular_frequency_rad_per_s = 3.0;
+  return d;
+}
+
+TEST(BoxDeformation, FacesStayPutAndTheCentreMovesAlongTheDirection) {
+  const BoxDeformation d = deformation();
+  const double t = 0.4;
+  for (const Vec3& x : {Vec3{-0.5, 0.6, 1.3}, Vec3{1.5, 0.2, 1.7}, Vec3{0.3, 0.0, 1.1},
+                        Vec3{0.9, 1.2, 1.5}, Vec3{0.1, 0.5, 1.0}, Vec3{1.2, 0.8, 1.9}})
+    EXPECT_LT(norm(d.displacement(x, t)), 1e-15) << x.x << " " << x.y << " " << x.z;
+  const Vec3 centre = 0.5 * (d.min_m + d.max_m);
+  const Vec3 expected = (d.amplitude_m * std::sin(d.angular_frequency_rad_per_s * t)) * d.direction;
+  EXPECT_LT(norm(d.displacement(centre, t) - expected), 1e-16);
+  EXPECT_EQ(d.position(centre, 0.0), centre);
+}
+
+TEST(BoxDeformation, TheTwistTurnsTheDisplacement) {
+  BoxDeformation d = deformation();
+  const Vec3 a{0.0, 0.3, 1.3}, b{1.1, 0.9, 1.6};
+  const double t = 0.4;
+  // Not parallel: the sine of the angle between the displacements of two points.
+  const Vec3 da = d.displacement(a, t), db = d.displacement(b, t);
+  EXPECT_GT(norm(cross(da, db)) / (norm(da) * norm(db)), 0.1);
+  // Without it every point moves along e, by a sin(omega t) phi(x0).
+  d.twist = 0.0;
+  const double phi = std::sin(std::numbers::pi * 0.25) * std::sin(std::numbers::pi * 0.25) *
+                     std::sin(std::numbers::pi / 3.0);
+  const Vec3 expected =
+      (d.amplitude_m * std::sin(d.angular_frequency_rad_per_s * t) * phi) * d.direction;
+  EXPECT_LT(norm(d.displacement(a, t) - expected), 1e-15);
+}
+
+TEST(BoxDeformation, VelocityIsTheTimeDerivative) {
+  const BoxDeformation d = deformation();
+  const Vec3 x0{0.2, 0.7, 1.4};
+  const double h = 1e-5;
+  for (double t : {0.0, 0.3, 1.1}) {
+    const Vec3 fd = (1.0 / (2.0 * h)) * (d.position(x0, t + h) - d.position(x0, t - h));
+    EXPECT_LT(norm(fd - d.velocity(x0, t)), 1e-9 * norm(d.velocity(x0, 0.0)));
+  }
+}
+
+TEST(BoxDeformation, DisplacementGradientStaysUnderItsBound) {
+  const BoxDeformation d = deformation();
+  const double t = std::numbers::pi / (2.0 * d.angular_frequency_rad_per_s);  // sin = 1
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int i = 1; i < 10; ++i)
+    for (int j = 1; j < 10; ++j)
+      for (int k = 1; k < 10; ++k) {
+        const Vec3 x{-0.5 + 0.2 * i, 0.12 * j, 1.0 + 0.09 * k};
+        // |grad d| = |e| |grad phi| a: the Frobenius norm of the rank-one gradient.
+        double g2 = 0.0;
+        for (const Vec3& dx : {Vec3{h, 0, 0}, Vec3{0, h, 0}, Vec3{0, 0, h}}) {
+          const Vec3 col =
+              (1.0 / (2.0 * h)) * (d.displacement(x + dx, t) - d.displacement(x - dx, t));
+          g2 += dot(col, col);
+        }
+        worst = std::max(worst, std::sqrt(g2));
+      }
+  EXPECT_LE(worst, d.max_displacement_gradient() * (1.0 + 1e-6));
+  EXPECT_GT(worst, 0.25 * d.max_displacement_gradient());
+  EXPECT_LT(d.max_displacement_gradient(), 1.0);
+}
+
+TEST(BoxDeformation, APerturbedMixedGridStaysValidOverACycle) {
+  const BoxDeformation d = deformation();
+  mesh::BoxSpec s;
+  s.min_m = d.min_m;
+  s.max_m = d.max_m;
+  s.cells = {5, 4, 6};
+  s.pattern = mesh::BoxPattern::mixed;
+  s.perturbation = 0.2;
+  mesh::Mesh m = mesh::make_box_mesh(s);
+  const std::vector<Vec3> x0(m.points().begin(), m.points().end());
+  const double period = 2.0 * std::numbers::pi / d.angular_frequency_rad_per_s;
+  for (int n = 0; n <= 16; ++n) {
+    apply_deformation(d, x0, n * period / 16.0, m.points());
+    EXPECT_TRUE(mesh::compute_cell_quality(m).inverted.empty()) << n;
+  }
+}
+
+}  // namespace
+}  // namespace mtsflow::motion
