@@ -6,9 +6,11 @@
 // engine/mesh/swept_volume.hpp matched to the BDF1 / BDF2 volume terms), with a negative control:
 // BDF1 face speeds in a BDF2 run break the uniform stream.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -219,6 +221,40 @@ TEST(AleDeformingFreestream, Bdf1FaceSpeedsInABdf2RunBreakTheUniformStream) {
       run_deforming(TimeScheme::bdf2, true, ImplicitScheme::lusgs, motion::GclScheme::bdf1);
   std::printf("[ deform   ] BDF2 run with BDF1 face speeds: worst deviation %.2e\n", r.worst);
   EXPECT_GT(r.worst, 1e-8);
+}
+
+TEST(DualTime, UnsteadyRunOnAMovingGridHasTheSameBitsOnOneAndTwoThreads) {
+  // A density bump convected while the grid translates and turns: 8 BDF2 steps, second order.
+  const Gas gas;
+  const Prim inf = freestream_state(gas, {0.6, 5.0, 3.0, 7e4, 260.0});
+  std::vector<State5> result[2];
+  for (int t = 1; t <= 2; ++t) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(t));
+    auto g = moving_grid();
+    SolverOptions o;
+    o.time = TimeScheme::bdf2;
+    o.second_order = true;
+    o.physical_step_s = 2e-3;
+    o.cfl = 100.0;
+    FlowSolver solver(gas, g->geometry, inf, o);
+    std::vector<State5> w;
+    for (const Vec3& x : g->mesh.points()) {
+      const Vec3 d = x - Vec3{0.5, 0.5, 0.5};
+      const double b = 0.1 * std::exp(-dot(d, d) / 0.05);
+      w.push_back(to_array(Prim{inf.rho * (1 + b), inf.u, inf.p * (1 + b)}));
+    }
+    solver.set_primitive(w);
+    for (int n = 1; n <= 8; ++n) {
+      solver.begin_physical_step();
+      g->move_to(n * o.physical_step_s);
+      solver.geometry_changed();
+      for (int k = 0; k < 5; ++k) solver.iterate();
+    }
+    result[t - 1].assign(solver.primitive().begin(), solver.primitive().end());
+  }
+  ASSERT_EQ(result[0].size(), result[1].size());
+  EXPECT_EQ(std::memcmp(result[0].data(), result[1].data(), result[0].size() * sizeof(State5)), 0);
 }
 
 TEST(DualTime, RefusesANonPositivePhysicalStep) {
