@@ -12,6 +12,20 @@ namespace mtsflow::test {
 
 namespace fs = std::filesystem;
 
+/// Gmsh 4.8 (Debian) reports an AddressSanitizer bad-free inside its own fullMatrix::luSolve
+/// (curve-surface intersection while meshing curved OpenCASCADE faces) when the mtsflow binary
+/// is built with ASan; in-process Gmsh tests (tests/io_gmsh, tests/geometry) pass under ASan.
+/// Command-line tests that mesh curved surfaces skip under ASan and run in the ci build.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool gmsh_curved_meshing_under_asan = true;
+#else
+inline constexpr bool gmsh_curved_meshing_under_asan = false;
+#endif
+#define MTSFLOW_SKIP_GMSH_UNDER_ASAN()                                                       \
+  if (mtsflow::test::gmsh_curved_meshing_under_asan)                                         \
+  GTEST_SKIP() << "Gmsh 4.8 curved-surface meshing reports a bad-free inside libgmsh under " \
+                  "ASan (see tests/app/cli_support.hpp); covered by the ci build"
+
 struct Result {
   int code;
   std::string output;

@@ -248,6 +248,7 @@ euler_angles_deg = [10.0, -5.0, 3.0]
 // The store's surface moves rigidly with the 6-DOF body: distances between its points are kept
 // and its points follow the centre of mass.
 TEST(Cli, StoreSurfaceMovesWithTheBody) {
+  MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("store_surface");
   const fs::path section =
       fs::path(MTSFLOW_SOURCE_DIR) / "data" / "agard445" / "naca65a004_half_thickness.csv";
@@ -314,6 +315,7 @@ inertia_kg_m2 = [0.009, 0.122, 0.126, 0.0, 0.0, 0.5]
 }
 
 TEST(Cli, MeshesAReferenceGridAtTheLevelGivenAndCachesIt) {
+  MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("reference");
   const fs::path section =
       fs::path(MTSFLOW_SOURCE_DIR) / "data" / "agard445" / "naca65a004_half_thickness.csv";

@@ -59,6 +59,7 @@ double value_after(const std::string& text, const std::string& label) {
 }
 
 TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
+  MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("flow_sphere");
   std::ofstream(dir / "case.toml") << sphere_case(both);
   const auto r =
@@ -84,6 +85,7 @@ TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
 }
 
 TEST(FlowCli, EveryMarkerNeedsABoundaryKind) {
+  MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("flow_markers");
   std::ofstream(dir / "missing.toml") << sphere_case(R"([[flow.boundary]]
 marker = "wall"
