@@ -4,3 +4,4 @@ target_link_libraries(bench_mesh PRIVATE mtsflow_engine benchmark::benchmark mts
 include(rigid.cmake)
 include(structure.cmake)
 include(rom.cmake)
+include(flow.cmake)
