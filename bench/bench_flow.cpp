@@ -80,8 +80,10 @@ struct Problem {
   std::vector<flow::State5> initial;
   bool same_bits_as_iterate = false;
   bool peak_reset = false;
-  // Resident bytes: before building, after each part, and the peak while building.
+  // Resident bytes: before building, after each part, and the peak while building (also the
+  // peak reached by the end of the mesh and of the dual steps).
   double rss_before = 0, rss_mesh = 0, rss_dual = 0, rss_geometry = 0, rss_solver = 0, peak = 0;
+  double peak_mesh = 0, peak_dual = 0;
 };
 
 const flow::Gas gas;
@@ -152,8 +154,10 @@ const Problem& problem(std::int64_t vertices) {
   mesh::prepare_boundary(p->mesh, "bench_flow");
   mesh::renumber_rcm(p->mesh);
   p->rss_mesh = bench::resident_bytes();
+  p->peak_mesh = bench::peak_resident_bytes();
   p->dual = mesh::build_median_dual(p->mesh);
   p->rss_dual = bench::resident_bytes();
+  p->peak_dual = bench::peak_resident_bytes();
   p->geometry = flow::make_flow_geometry(
       p->mesh.points(), p->dual, [](const std::string&) { return flow::BoundaryKind::farfield; });
   p->rss_geometry = bench::resident_bytes();
@@ -162,6 +166,8 @@ const Problem& problem(std::int64_t vertices) {
   o.gradient = flow::GradientKind::least_squares;
   o.limiter.kind = flow::LimiterKind::venkatakrishnan;
   o.residual.scheme = flow::FluxScheme::roe;
+  o.implicit = flow::ImplicitScheme::lusgs;
+  o.time = flow::TimeScheme::steady;
   p->solver = std::make_unique<flow::FlowSolver>(gas, p->geometry, freestream, o);
   p->rss_solver = bench::resident_bytes();
   p->peak = bench::peak_resident_bytes();
@@ -246,6 +252,8 @@ void BM_FlowIteration(benchmark::State& state) {
   // Memory per vertex.
   c["peak_rss_B_per_vertex"] = p.peak / nv;
   c["peak_growth_B_per_vertex"] = (p.peak - p.rss_before) / nv;
+  c["peak_growth_mesh_B_per_vertex"] = (p.peak_mesh - p.rss_before) / nv;
+  c["peak_growth_dual_B_per_vertex"] = (p.peak_dual - p.rss_before) / nv;
   c["mesh_B_per_vertex"] = (p.rss_mesh - p.rss_before) / nv;
   c["dual_B_per_vertex"] = (p.rss_dual - p.rss_mesh) / nv;
   c["geometry_B_per_vertex"] = (p.rss_geometry - p.rss_dual) / nv;
