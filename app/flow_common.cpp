@@ -2,6 +2,9 @@
 // coefficients over the slip walls, ParaView fields and surfaces.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "app/flow_run.hpp"
 #include "engine/core/error.hpp"
 #include "engine/flow/forces.hpp"
@@ -9,16 +12,6 @@
 #include "io/vtk/vtp_writer.hpp"
 
 namespace mtsflow::app {
-
-namespace {
-
-flow::BoundaryKind parse_kind(const std::string& k) {
-  if (k == "farfield") return flow::BoundaryKind::farfield;
-  if (k == "slip_wall") return flow::BoundaryKind::slip_wall;
-  return flow::BoundaryKind::symmetry;
-}
-
-}  // namespace
 
 flow::SolverOptions solver_options(const io::FlowSpec& f) {
   flow::SolverOptions o;
@@ -38,6 +31,14 @@ flow::SolverOptions solver_options(const io::FlowSpec& f) {
   return o;
 }
 
+double ramped_cfl(const io::FlowSpec& f, std::int64_t it) {
+  const double ramp =
+      f.cfl_ramp_iterations > 0
+          ? std::min(1.0, static_cast<double>(it - 1) / static_cast<double>(f.cfl_ramp_iterations))
+          : 1.0;
+  return f.cfl_start * std::pow(f.cfl / f.cfl_start, ramp);
+}
+
 flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
   const io::FlowSpec& f = *c.flow;
   std::string markers;
@@ -53,7 +54,8 @@ flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
   }
   return flow::make_flow_geometry(g.grid.mesh.points(), g.dual, [&](const std::string& name) {
     for (const io::FlowSpec::Boundary& b : f.boundary)
-      if (b.marker == name) return parse_kind(b.kind);
+      if (b.marker == name)
+        return flow::parse_boundary_kind(b.kind, c.file.string() + ": [[flow.boundary]] kind");
     throw InputError(
         fmt::format("{}: marker '{}' of grid '{}' has no [[flow.boundary]] entry "
                     "(give it kind = \"farfield\", \"slip_wall\" or \"symmetry\")",

@@ -34,6 +34,9 @@ FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, do
 
 /// Solver options from [flow] (the CFL is the ramp's start).
 flow::SolverOptions solver_options(const io::FlowSpec& f);
+/// The steady CFL number of iteration `it` (from 1): cfl_start growing geometrically to cfl over
+/// cfl_ramp_iterations.
+double ramped_cfl(const io::FlowSpec& f, std::int64_t it);
 
 /// Force and moment coefficients over every slip-wall marker.
 flow::Coefficients wall_coefficients(const io::FlowSpec& spec, const PreparedGrid& g,

@@ -62,11 +62,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   std::vector<flow::State5> last_good(solver.primitive().begin(), solver.primitive().end());
   try {
     for (it = 1; it <= spec.max_iterations; ++it) {
-      const double ramp = spec.cfl_ramp_iterations > 0
-                              ? std::min(1.0, static_cast<double>(it - 1) /
-                                                  static_cast<double>(spec.cfl_ramp_iterations))
-                              : 1.0;
-      const double cfl = spec.cfl_start * std::pow(spec.cfl / spec.cfl_start, ramp);
+      const double cfl = ramped_cfl(spec, it);
       solver.set_cfl(cfl);
       const double norm = iteration.run().front();
       if (it == 1) first = norm;
@@ -74,6 +70,11 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       const flow::Coefficients k = loads();
       history.append(it, 0.0,
                      std::vector<double>{norm, drop, cfl, k.lift, k.drag, k.side, k.pitch});
+      if (spec.limiter_freeze_orders > 0.0 && !solver.limiter_frozen() &&
+          drop >= spec.limiter_freeze_orders) {
+        solver.freeze_limiter(true);
+        spdlog::info("limiter frozen at iteration {} (residual dropped {:.2f} orders)", it, drop);
+      }
       if (it % 50 == 0) last_good.assign(solver.primitive().begin(), solver.primitive().end());
       progress.update(it);
       if (drop >= spec.residual_orders) break;

@@ -53,6 +53,32 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
     solver.geometry_changed();
   };
   place(0.0);
+  if (spec.initial == "steady") {
+    // The steady flow about the grid held at its t = 0 position: a fixed-grid solver of its own.
+    const flow::FlowGeometry fixed = flow_geometry(c, g);
+    flow::SolverOptions steady_options = solver_options(spec);
+    steady_options.time = flow::TimeScheme::steady;
+    flow::FlowSolver steady(gas, fixed, inf, steady_options);
+    double first = 0.0, drop = 0.0;
+    std::int64_t it = 0;
+    while (it < spec.initial_iterations && drop < spec.initial_orders) {
+      ++it;
+      steady.set_cfl(ramped_cfl(spec, it));
+      const double norm = steady.iterate();
+      if (it == 1) first = norm;
+      drop = first > 0.0 && norm > 0.0 ? std::log10(first / norm) : 0.0;
+      if (spec.limiter_freeze_orders > 0.0 && drop >= spec.limiter_freeze_orders)
+        steady.freeze_limiter(true);
+    }
+    spdlog::info(
+        "initial state: steady flow at t = 0, residual dropped {:.2f} orders in {} "
+        "iterations",
+        drop, it);
+    if (drop < spec.initial_orders)
+      spdlog::warn("the initial steady solve dropped {:.2f} orders, not the {} asked", drop,
+                   spec.initial_orders);
+    solver.set_primitive(steady.primitive());
+  }
   spdlog::info(
       "unsteady flow on '{}': {} vertices, {} steps of {} s ({}), {} grid, up to {} "
       "inner iterations or {} orders per step",

@@ -1,5 +1,9 @@
 #include "engine/flow/flow_geometry.hpp"
 
+#include <string>
+
+#include "engine/core/error.hpp"
+
 namespace mtsflow::flow {
 
 std::string_view boundary_kind_name(BoundaryKind kind) {
@@ -14,6 +18,17 @@ std::string_view boundary_kind_name(BoundaryKind kind) {
       return "interface";
   }
   return "?";
+}
+
+BoundaryKind parse_boundary_kind(std::string_view name, std::string_view key) {
+  std::string accepted;
+  for (BoundaryKind k : all_boundary_kinds) {
+    if (name == boundary_kind_name(k)) return k;
+    accepted += accepted.empty() ? "" : ", ";
+    accepted += boundary_kind_name(k);
+  }
+  throw InputError(std::string(key) + ": unknown boundary kind '" + std::string(name) +
+                   "', expected one of " + accepted);
 }
 
 }  // namespace mtsflow::flow

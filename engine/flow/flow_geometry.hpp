@@ -3,6 +3,7 @@
 // volumes, boundary area vectors per marker), the edge colouring of the residual's edge loop, the
 // vertex graph and vertex colouring of the LU-SGS sweeps, the boundary kind of each marker, and
 // the grid's motion (ALE face speeds; empty on a fixed grid).
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
@@ -16,7 +17,14 @@ namespace mtsflow::flow {
 
 enum class BoundaryKind { farfield, slip_wall, symmetry, interface };
 
+inline constexpr std::array<BoundaryKind, 4> all_boundary_kinds = {
+    BoundaryKind::farfield, BoundaryKind::slip_wall, BoundaryKind::symmetry,
+    BoundaryKind::interface};
+
+/// The case-file name: "farfield", "slip_wall", "symmetry", "interface".
 std::string_view boundary_kind_name(BoundaryKind kind);
+/// The kind of a case-file name; InputError naming `key`, the value and the accepted names.
+BoundaryKind parse_boundary_kind(std::string_view name, std::string_view key);
 
 struct FlowGeometry {
   std::span<const Vec3> points;

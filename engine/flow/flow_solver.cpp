@@ -135,7 +135,7 @@ void FlowSolver::gradients() {
 }
 
 void FlowSolver::limiters() {
-  if (limiter_) limiter_->compute(w_, grad_, phi_);
+  if (limiter_ && !limiter_frozen_) limiter_->compute(w_, grad_, phi_);
 }
 
 ResidualOutput FlowSolver::residual_output() {

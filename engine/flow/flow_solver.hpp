@@ -100,10 +100,17 @@ class FlowSolver {
   long physical_steps() const { return physical_steps_; }
 
   void set_cfl(double cfl) { options_.cfl = cfl; }
+  /// Frozen: limiters() keeps the current limiter factors instead of recomputing them (SU2's
+  /// frozen limiter), so that the limiter's switching cannot stall the residual's convergence
+  /// once the solution is close to steady. Thawing recomputes them at the next iteration.
+  void freeze_limiter(bool frozen) { limiter_frozen_ = frozen; }
+  bool limiter_frozen() const { return limiter_frozen_; }
   const SolverOptions& options() const { return options_; }
   std::span<const State5> primitive() const { return w_; }
   std::span<const State5> conservative() const { return u_; }
   std::span<const State5> residual() const { return r_; }
+  /// The limiter factors phi per vertex and variable (second order; empty otherwise).
+  std::span<const State5> limiter_factors() const { return phi_; }
   const FlowGeometry& geometry() const { return *geometry_; }
   const Gas& gas() const { return gas_; }
   const Prim& freestream() const { return freestream_; }
@@ -128,6 +135,7 @@ class FlowSolver {
   std::vector<State5> u_n_, u_nm1_;      ///< dual time: U at levels n and n-1
   std::vector<double> vol_n_, vol_nm1_;  ///< dual time: dual volumes at levels n and n-1
   long physical_steps_ = 0;
+  bool limiter_frozen_ = false;
   std::array<double, 3> bdf_{};  ///< c0, c1, c2 of the current physical step (over dt)
 };
 

@@ -254,6 +254,10 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     fl.sgs_sweeps = static_cast<int>(f["sgs_sweeps"].value_or(std::int64_t{1}));
     fl.max_iterations = f["max_iterations"].value_or(fl.max_iterations);
     fl.residual_orders = f["residual_orders"].value_or(fl.residual_orders);
+    fl.limiter_freeze_orders = f["limiter_freeze_orders"].value_or(0.0);
+    fl.initial = f["initial"].value_or(fl.initial);
+    fl.initial_iterations = f["initial_iterations"].value_or(fl.initial_iterations);
+    fl.initial_orders = f["initial_orders"].value_or(fl.initial_orders);
     fl.reference_area_m2 = f["reference_area_m2"].value_or(1.0);
     fl.reference_length_m = f["reference_length_m"].value_or(1.0);
     fl.moment_centre_m = vec3(f["moment_centre_m"].node()).value_or(Vec3{});

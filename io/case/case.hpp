@@ -89,6 +89,12 @@ struct FlowSpec {
   double venkat_k = 5.0, cfl = 50.0, cfl_start = 5.0, lusgs_omega = 1.5;
   std::int64_t cfl_ramp_iterations = 50, max_iterations = 2000;
   double residual_orders = 8.0;
+  double limiter_freeze_orders = 0.0;  ///< freeze the limiter after this drop; 0: never
+  /// Unsteady: the initial state, "freestream" or "steady" (a steady solve on the grid at t = 0
+  /// of up to initial_iterations, until the residual has dropped initial_orders).
+  std::string initial = "freestream";
+  std::int64_t initial_iterations = 2000;
+  double initial_orders = 6.0;
   double reference_area_m2 = 1.0, reference_length_m = 1.0;
   Vec3 moment_centre_m;
   struct Boundary {

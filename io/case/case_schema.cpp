@@ -184,6 +184,19 @@ schema::Key make_case_schema() {
       floating("residual_orders", "", "Stop when the density residual has dropped this many "
                "orders of magnitude (steady).").above(0.0).default_to(8.0)
           .when("mode", {"steady"}),
+      floating("limiter_freeze_orders", "", "Freeze the limiter factors once the density "
+               "residual has dropped this many orders (steady runs and the initial steady "
+               "solve of an unsteady one; 0: never), so that the limiter's switching cannot "
+               "stall the convergence.").at_least(0.0).default_to(0.0),
+      one_of("initial", {"freestream", "steady"}, "Initial state of an unsteady run: the free "
+             "stream everywhere, or the steady flow on the grid at t = 0 (solved first, with "
+             "cfl_start, cfl and cfl_ramp_iterations).").default_to("freestream")
+          .when("mode", {"unsteady"}),
+      integer("initial_iterations", "", "Iteration limit of the initial steady solve.")
+          .at_least(1).default_to(std::int64_t{2000}).when("initial", {"steady"}),
+      floating("initial_orders", "", "The initial steady solve stops when the density "
+               "residual has dropped this many orders.").above(0.0).default_to(6.0)
+          .when("initial", {"steady"}),
       floating("reference_area_m2", "m^2", "Reference area of the force coefficients.")
           .above(0.0).default_to(1.0),
       floating("reference_length_m", "m", "Reference length of the moment coefficients.")

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include "cli_support.hpp"
 #include "io/hdf5/history.hpp"
@@ -105,6 +106,41 @@ kind = "slip_wall"
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("marker 'wing' is not a marker of grid 'sphere'"), std::string::npos)
       << r.output;
+}
+
+TEST(FlowCli, UnsteadyRunFromTheSteadyStateStaysSteady) {
+  // initial = "steady" on a fixed grid: dual time stepping starts from the converged steady
+  // flow, which is a fixed point of every physical step, so the drag stays at its t = 0 value.
+  // (Not with limiter_freeze_orders: the frozen-limiter steady state is not a fixed point of the
+  // unsteady iterations, which recompute the limiter.)
+  MTSFLOW_SKIP_GMSH_UNDER_ASAN();
+  const fs::path dir = scratch("flow_initial_steady");
+  std::string text = sphere_case(both);
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"second_order = false", "second_order = true"},
+        {"max_iterations = 400\nresidual_orders = 6.0",
+         "mode = \"unsteady\"\ninitial = \"steady\"\ninitial_orders = 6.0\n"
+         "initial_iterations = 600\ninner_iterations = 10"},
+        {"steps = 1", "steps = 3"},
+        {"step_s = 1.0", "step_s = 0.001"}}) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  std::ofstream(dir / "case.toml") << text;
+  const auto r =
+      mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("initial state: steady flow at t = 0, residual dropped"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("the initial steady solve dropped"), std::string::npos) << r.output;
+  const mtsflow::io::HistoryData h =
+      mtsflow::io::read_history((dir / "out" / "history.h5").string());
+  ASSERT_EQ(h.rows(), 4u);
+  const std::vector<double>& cd = h.column("cd");
+  ASSERT_GT(cd[0], 0.0);
+  for (std::size_t n = 1; n < cd.size(); ++n) EXPECT_NEAR(cd[n], cd[0], 1e-6 * cd[0]) << n;
 }
 
 TEST(FlowCli, UnsteadyRunOnAPitchingGridKeepsAUniformStream) {

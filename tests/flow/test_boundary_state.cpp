@@ -5,7 +5,9 @@
 
 #include <cmath>
 
+#include "engine/core/error.hpp"
 #include "engine/flow/boundary_state.hpp"
+#include "engine/flow/flow_geometry.hpp"
 #include "engine/flow/flux_scheme.hpp"
 #include "flow_test_util.hpp"
 
@@ -157,6 +159,19 @@ TEST(Symmetry, MirrorReversesTheNormalVelocityAndNoSchemePassesMassOrEnergy) {
       EXPECT_LT(norm(f.momentum - dot(f.momentum, nh) * nh) / scale[1], 1e-13)
           << flux_scheme_name(scheme);
     }
+  }
+}
+
+TEST(BoundaryKind, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (BoundaryKind k : all_boundary_kinds)
+    EXPECT_EQ(parse_boundary_kind(boundary_kind_name(k), "key"), k);
+  try {
+    parse_boundary_kind("wall", "case.toml: [[flow.boundary]] kind");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "case.toml: [[flow.boundary]] kind: unknown boundary kind 'wall', expected one "
+                 "of farfield, slip_wall, symmetry, interface");
   }
 }
 

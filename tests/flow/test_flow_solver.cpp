@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -85,6 +86,39 @@ INSTANTIATE_TEST_SUITE_P(
                       std::tuple{true, GradientKind::green_gauss, LimiterKind::venkatakrishnan},
                       std::tuple{true, GradientKind::least_squares, LimiterKind::barth_jespersen},
                       std::tuple{true, GradientKind::least_squares, LimiterKind::none}));
+
+TEST(FlowSolver, FrozenLimiterKeepsItsFactorsUntilThawed) {
+  const Gas gas;
+  const Prim inf = freestream_state(gas, {0.5, 3.0, 0.0, 5e4, 250.0});
+  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield);
+  SolverOptions o;
+  o.second_order = true;
+  o.limiter.kind = LimiterKind::venkatakrishnan;
+  o.limiter.venkat_k = 0.5;  // a small K so that the bump is limited somewhere
+  FlowSolver solver(gas, box->geometry, inf, o);
+  solver.set_primitive(perturbed(*box, inf));
+  for (int k = 0; k < 5; ++k) solver.iterate();
+  const std::vector<State5> phi(solver.limiter_factors().begin(), solver.limiter_factors().end());
+  double smallest = 1.0;
+  for (const State5& p : phi)
+    for (double x : p) smallest = std::min(smallest, x);
+  ASSERT_LT(smallest, 0.99) << "the test needs a limited vertex";
+  solver.freeze_limiter(true);
+  EXPECT_TRUE(solver.limiter_frozen());
+  for (int k = 0; k < 5; ++k) solver.iterate();
+  ASSERT_EQ(solver.limiter_factors().size(), phi.size());
+  EXPECT_EQ(std::memcmp(solver.limiter_factors().data(), phi.data(), phi.size() * sizeof(State5)),
+            0);
+  // Frozen, the iteration still converges (the residual is differentiable now).
+  const double first = solver.iterate();
+  double last = first;
+  for (int k = 0; k < 1000 && last > 1e-6 * first; ++k) last = solver.iterate();
+  EXPECT_LE(last, 1e-6 * first);
+  solver.freeze_limiter(false);
+  solver.iterate();
+  EXPECT_NE(std::memcmp(solver.limiter_factors().data(), phi.data(), phi.size() * sizeof(State5)),
+            0);
+}
 
 TEST(FlowSolver, BitsDoNotDependOnTheThreadCount) {
   const Gas gas;

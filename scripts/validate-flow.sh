@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Flow-solver validation runs (not CI: about 30 minutes on 2 cores in all). Builds the release
+# preset if needed, writes case variants and results under build/validation/flow/, and prints
+# the tables reported in docs/validation/flow-euler.md.
+#
+#   bash scripts/validate-flow.sh [steady] [fluxes] [pitching-order] [pitching-lusgs]
+#   (default: all four)
+#
+# steady          the steady wing (cases/agard445-wing-steady) on the coarse and medium grids
+# fluxes          the five flux schemes on the medium grid, steady wing
+# pitching-order  the pitching wing (cases/agard445-wing-pitching) over one period with 20, 40,
+#                 80 and 160 steps per period from the steady state: observed order of the BDF2
+#                 lift history in the physical step (tools/temporal_order.py), compared from a
+#                 quarter period on (the motion starts impulsively: the pitch rate jumps at t = 0)
+# pitching-lusgs  the 40-step run again with LU-SGS in pseudo time (up to 150 inner iterations,
+#                 3 orders): its lift history against SGS's
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=$root/build/validation/flow
+mtsflow=${MTSFLOW:-$root/build/release/app/mtsflow}
+python=/usr/bin/python3
+tasks=("$@")
+[ ${#tasks[@]} -eq 0 ] && tasks=(steady fluxes pitching-order pitching-lusgs)
+if [ -z "${MTSFLOW:-}" ]; then
+  cmake --preset release > /dev/null
+  cmake --build --preset release -j "$(nproc)" --target mtsflow > /dev/null
+fi
+mkdir -p "$out"
+section="section_file = \"$root/data/agard445/naca65a004_half_thickness.csv\""
+
+# variant NAME BASE SED-EXPRESSION...: a copy of the case BASE with the edits, in $out/NAME.toml
+variant() {
+  local name=$1 base=$2
+  shift 2
+  local args=(-e "")
+  for e in "$@"; do args+=(-e "$e"); done
+  sed "${args[@]}" "$base" > "$out/$name.toml"
+  printf '\n[geometry]\n%s\n' "$section" >> "$out/$name.toml"
+}
+run() {
+  "$mtsflow" --log-level warn --output "$out/$1" run "$out/$1.toml" > "$out/$1.log" 2>&1 ||
+    { echo "run $1 failed, see $out/$1.log"; tail -5 "$out/$1.log"; exit 1; }
+  grep -h "residual dropped\|inner iterations per step" "$out/$1.log" | sed "s|^|$1: |"
+  grep -h "^CL\|final CL" "$out/$1.log" | sed "s|^|$1: |"
+}
+
+steady=$root/cases/agard445-wing-steady/case.toml
+pitching=$root/cases/agard445-wing-pitching/case.toml
+for task in "${tasks[@]}"; do
+  case $task in
+    steady)
+      variant steady-coarse "$steady"
+      variant steady-medium "$steady" 's/^level = "coarse"/level = "medium"/'
+      run steady-coarse
+      run steady-medium
+      ;;
+    fluxes)
+      for f in roe steger_warming van_leer ausm_plus ausm_plus_up; do
+        variant "flux-$f" "$steady" 's/^level = "coarse"/level = "medium"/' "s/^flux = .*/flux = \"$f\"/"
+        run "flux-$f"
+      done
+      ;;
+    pitching-order)
+      period=$($python -c "print(1.0 / 13.5)")
+      histories=()
+      for n in 20 40 80 160; do
+        dt=$($python -c "print(repr($period / $n))")
+        variant "pitching-$n" "$pitching" "s/^step_s = .*/step_s = $dt/" "s/^steps = .*/steps = $n/" \
+          's/^write_every_steps = .*/write_every_steps = 1000000/' \
+          's/^inner_iterations = .*/inner_iterations = 60/' 's/^inner_orders = .*/inner_orders = 4.0/'
+        run "pitching-$n"
+        histories+=("$out/pitching-$n/history.csv")
+      done
+      $python "$root/tools/temporal_order.py" --column cl --from "$($python -c "print($period / 4)")" \
+        --plot "$out/pitching-order.png" --table "$out/pitching-order.csv" "${histories[@]}"
+      ;;
+    pitching-lusgs)
+      [ -f "$out/pitching-40/history.csv" ] || { echo "run pitching-order first" >&2; exit 1; }
+      period=$($python -c "print(1.0 / 13.5)")
+      dt=$($python -c "print(repr($period / 40))")
+      variant pitching-40-lusgs "$pitching" "s/^step_s = .*/step_s = $dt/" "s/^steps = .*/steps = 40/" \
+        's/^write_every_steps = .*/write_every_steps = 1000000/' \
+        's/^inner_iterations = .*/inner_iterations = 150/' 's/^inner_orders = .*/inner_orders = 3.0/' \
+        's/^implicit = .*/implicit = "lusgs"/' '/^sgs_sweeps/d' 's/^cfl = .*/cfl = 100.0/'
+      run pitching-40-lusgs
+      $python - "$out/pitching-40/history.csv" "$out/pitching-40-lusgs/history.csv" <<'PY'
+import csv, sys
+a, b = ([r for r in csv.reader(open(p))][1:] for p in sys.argv[1:3])
+d = max(abs(float(x[2]) - float(y[2])) for x, y in zip(a, b))
+amp = max(abs(float(x[2])) for x in a)
+inner = sum(float(y[7]) for y in b[1:]) / (len(b) - 1)
+drop = min(float(y[8]) for y in b[1:])
+print(f"LU-SGS: {inner:.1f} inner iterations per step, smallest drop {drop:.2f} orders; "
+      f"max |CL_LU-SGS - CL_SGS| = {d:.3e} ({100 * d / amp:.3f} % of the CL amplitude {amp:.5f})")
+PY
+      ;;
+    *)
+      echo "unknown task '$task' (expected steady, fluxes or pitching-order)" >&2
+      exit 1
+      ;;
+  esac
+done
+echo "results in $out"
