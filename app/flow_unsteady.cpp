@@ -16,6 +16,7 @@
 #include "app/progress.hpp"
 #include "engine/core/error.hpp"
 #include "engine/flow/freestream.hpp"
+#include "engine/mesh/swept_volume.hpp"
 #include "engine/motion/prescribed_motion.hpp"
 #include "graph/pseudo_time_graph.hpp"
 #include "io/hdf5/checkpoint.hpp"
@@ -43,13 +44,40 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   graph::PseudoTimeGraph iteration({{g.grid.name, &solver}});
   const bool moving = motion::moves(g.grid);
   const std::vector<Vec3> x0(g.grid.mesh.points().begin(), g.grid.mesh.points().end());
+  // A deforming grid: face speeds from the volumes its dual faces sweep over each step, matched
+  // to the BDF scheme (the first step BDF1), so that the GCL holds (ale_face_speed.hpp).
+  const motion::GclScheme gcl =
+      options.time == flow::TimeScheme::bdf1 ? motion::GclScheme::bdf1 : motion::GclScheme::bdf2;
+  mesh::SweptVolumes swept, previous;
+  std::vector<Vec3> x_n;
+  std::int64_t deform_steps = 0;
   const auto place = [&](double t) {
     if (!moving) return;
-    motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
-    g.dual = mesh::build_median_dual(g.grid.mesh);
-    motion::rigid_face_speeds(g.dual, g.grid.mesh.points(), motion::grid_velocity(g.grid, t),
-                              geometry.edge_face_speed, geometry.boundary_face_speed,
-                              geometry.vertex_velocity);
+    if (motion::deforms(g.grid)) {
+      if (t == 0.0) {  // at rest in its initial shape: zero face speeds, but a moving grid
+        geometry.edge_face_speed.assign(g.dual.edge_area.size(), 0.0);
+        geometry.boundary_face_speed.resize(g.dual.boundary.size());
+        for (std::size_t m = 0; m < g.dual.boundary.size(); ++m)
+          geometry.boundary_face_speed[m].assign(g.dual.boundary[m].vertices.size(), 0.0);
+        geometry.vertex_velocity.assign(x0.size(), Vec3{});
+        return;
+      }
+      x_n.assign(g.grid.mesh.points().begin(), g.grid.mesh.points().end());
+      motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
+      g.dual = mesh::build_median_dual(g.grid.mesh);
+      previous.edge.swap(swept.edge);
+      previous.boundary.swap(swept.boundary);
+      swept = mesh::compute_swept_volumes(g.grid.mesh, g.dual, x_n, g.grid.mesh.points());
+      motion::deforming_face_speeds(swept, deform_steps++ == 0 ? nullptr : &previous, c.step_s, gcl,
+                                    x_n, g.grid.mesh.points(), geometry.edge_face_speed,
+                                    geometry.boundary_face_speed, geometry.vertex_velocity);
+    } else {
+      motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
+      g.dual = mesh::build_median_dual(g.grid.mesh);
+      motion::rigid_face_speeds(g.dual, g.grid.mesh.points(), motion::grid_velocity(g.grid, t),
+                                geometry.edge_face_speed, geometry.boundary_face_speed,
+                                geometry.vertex_velocity);
+    }
     solver.geometry_changed();
   };
   place(0.0);

@@ -3,6 +3,8 @@
 // volume, centroid, closure) are recorded.
 #include <fmt/core.h>
 
+#include <span>
+
 #include "app/run_module.hpp"
 #include "engine/core/error.hpp"
 #include "engine/motion/prescribed_motion.hpp"
@@ -30,16 +32,16 @@ void measure(const PreparedGrid& g, GridState& s) {
   s.closure = mesh::max_closure_error(m, g.dual);
 }
 
-std::vector<double> grid_velocity(const PreparedGrid& g, double time_s) {
+std::vector<double> grid_velocity(const PreparedGrid& g, std::span<const Vec3> x0, double time_s) {
   const mesh::Mesh& m = g.grid.mesh;
   std::vector<double> w(3 * static_cast<std::size_t>(m.point_count()), 0.0);
   if (!motion::moves(g.grid)) return w;
-  const motion::RigidVelocity r = motion::grid_velocity(g.grid, time_s);
-  for (mesh::Index v = 0; v < m.point_count(); ++v) {
-    const Vec3 u = r.at(m.point(v));
-    w[3 * v] = u.x;
-    w[3 * v + 1] = u.y;
-    w[3 * v + 2] = u.z;
+  std::vector<Vec3> v(x0.size());
+  motion::point_velocities(g.grid, x0, time_s, v);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    w[3 * k] = v[k].x;
+    w[3 * k + 1] = v[k].y;
+    w[3 * k + 2] = v[k].z;
   }
   return w;
 }
@@ -100,7 +102,7 @@ class GridModule final : public RunModule {
 
   void write_snapshot() override {
     for (std::size_t k = 0; k < grids_.size(); ++k) {
-      const std::vector<double> w = grid_velocity(grids_[k], clock_.time_s);
+      const std::vector<double> w = grid_velocity(grids_[k], state_[k].x0, clock_.time_s);
       const io::Field fields[] = {{"dual_volume", 1, grids_[k].dual.volume},
                                   {"grid_velocity", 3, w}};
       const auto file =

@@ -116,6 +116,7 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
     g.grid.motion = spec.motion;
     g.grid.rigid = spec.rigid;
     g.grid.pitch = spec.pitch;
+    g.grid.deform = spec.deform;
     g.make_seconds = make_s;
     // The grid as the solver uses it (renumbered, boundary outward) for Gmsh and `mtsflow info`.
     g.msh_file = mesh_folder / (spec.name + ".msh");

@@ -21,9 +21,7 @@ int info_command(const std::filesystem::path& file, bool schema) {
                c.step_s, c.output_directory.string());
     for (const io::GridSpec& g : c.grids)
       fmt::print("  grid '{}': mesh from {}, motion {}\n", g.name, io::to_string(g.mesh.source),
-                 g.motion == mesh::MotionKind::rigid   ? "rigid"
-                 : g.motion == mesh::MotionKind::pitch ? "pitch"
-                                                       : "fixed");
+                 io::to_string(g.motion));
     return 0;
   }
   if (file.extension() != ".msh")

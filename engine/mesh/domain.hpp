@@ -9,7 +9,7 @@
 
 namespace mtsflow::mesh {
 
-enum class MotionKind { fixed, rigid, pitch };
+enum class MotionKind { fixed, rigid, pitch, deform };
 
 /// Prescribed rigid motion of a component grid: translation at constant velocity and rotation at
 /// constant angular velocity about a centre that moves with the grid.
@@ -28,12 +28,23 @@ struct PitchMotion {
   double frequency_hz = 0.0;
 };
 
+/// Prescribed smooth deformation of the points inside a box (engine/motion/deformation.hpp):
+/// x(t) = x0 + a sin(2 pi f t) [phi(x0) e + b chi(x0)], nothing moves outside the box.
+struct DeformMotion {
+  Vec3 min_m, max_m;
+  double amplitude_m = 0.0;
+  double frequency_hz = 0.0;
+  Vec3 direction{0.0, 0.0, 1.0};  ///< e
+  double twist = 0.0;             ///< b
+};
+
 struct ComponentGrid {
   std::string name;
   Mesh mesh;
   MotionKind motion = MotionKind::fixed;
   RigidMotion rigid;
   PitchMotion pitch;
+  DeformMotion deform;
 };
 
 struct Domain {

@@ -10,6 +10,9 @@
 namespace mtsflow::motion {
 
 Vec3 BoxDeformation::shape(const Vec3& x0) const {
+  if (x0.x < min_m.x || x0.y < min_m.y || x0.z < min_m.z || x0.x > max_m.x || x0.y > max_m.y ||
+      x0.z > max_m.z)
+    return {};
   const double pi = std::numbers::pi;
   const Vec3 l = max_m - min_m;
   const double xi = pi * (x0.x - min_m.x) / l.x, eta = pi * (x0.y - min_m.y) / l.y,

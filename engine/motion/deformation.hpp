@@ -7,12 +7,13 @@
 //           sin(pi xi) sin(pi eta) sin(2 pi zeta),
 //           sin(2 pi xi) sin(pi eta) sin(pi zeta) ),
 // with (xi, eta, zeta) = (x0 - min) / (max - min) componentwise the coordinates of x0 in the box
-// [min, max], a the amplitude, omega the angular frequency, e the direction of the bulge (not
-// normalised) and b the twist. phi and chi vanish on the box's faces, so boundary points stay where
-// they are (to the round-off of sin(pi)) and the box keeps its shape; the interior bulges back and
-// forth along e. The twist makes the direction of the displacement vary in space: with b = 0
-// every point moves along e, and then the component of any area vector along e, the only one a
-// displacement along e sees, does not change (so even a midpoint rule would give exact swept
+// [min, max] (points outside the box do not move: phi and chi vanish on its faces, so the
+// displacement is continuous), a the amplitude, omega the angular frequency, e the direction of the
+// bulge (not normalised) and b the twist. phi and chi vanish on the box's faces, so boundary points
+// stay where they are (to the round-off of sin(pi)) and the box keeps its shape; the interior
+// bulges back and forth along e. The twist makes the direction of the displacement vary in space:
+// with b = 0 every point moves along e, and then the component of any area vector along e, the only
+// one a displacement along e sees, does not change (so even a midpoint rule would give exact swept
 // volumes: too weak a test). The map x0 -> x(t) is one-to-one while its displacement gradient
 // has a norm below 1; it is bounded by max_displacement_gradient() =
 // |a| pi G (|e| + 2 sqrt(3) |b|), G = sqrt(sum_k 1 / L_k^2), L the box's sides.

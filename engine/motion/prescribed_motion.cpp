@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/motion/rigid_motion.hpp"
 
@@ -11,6 +14,21 @@ namespace mtsflow::motion {
 
 bool moves(const mesh::ComponentGrid& grid) {
   return grid.motion != mesh::MotionKind::fixed;
+}
+
+bool deforms(const mesh::ComponentGrid& grid) {
+  return grid.motion == mesh::MotionKind::deform;
+}
+
+BoxDeformation box_deformation(const mesh::DeformMotion& d) {
+  BoxDeformation b;
+  b.min_m = d.min_m;
+  b.max_m = d.max_m;
+  b.amplitude_m = d.amplitude_m;
+  b.angular_frequency_rad_per_s = 2.0 * std::numbers::pi * d.frequency_hz;
+  b.direction = d.direction;
+  b.twist = d.twist;
+  return b;
 }
 
 double pitch_angle(const mesh::PitchMotion& p, double time_s) {
@@ -34,6 +52,9 @@ void move_grid(const mesh::ComponentGrid& grid, std::span<const Vec3> x0, double
       });
       return;
     }
+    case mesh::MotionKind::deform:
+      apply_deformation(box_deformation(grid.deform), x0, time_s, x);
+      return;
   }
 }
 
@@ -49,8 +70,25 @@ RigidVelocity grid_velocity(const mesh::ComponentGrid& grid, double time_s) {
       const double w = 2.0 * std::numbers::pi * p.frequency_hz;
       return {Vec3{}, (p.amplitude_rad * w * std::cos(w * time_s)) * p.axis, p.centre_m};
     }
+    case mesh::MotionKind::deform:
+      throw std::logic_error("grid_velocity: grid '" + grid.name +
+                             "' deforms; it has no rigid velocity field");
   }
   return {};
+}
+
+void point_velocities(const mesh::ComponentGrid& grid, std::span<const Vec3> x0, double time_s,
+                      std::span<Vec3> v) {
+  if (grid.motion == mesh::MotionKind::deform) {
+    const BoxDeformation d = box_deformation(grid.deform);
+    tbb::parallel_for(std::size_t{0}, x0.size(),
+                      [&](std::size_t i) { v[i] = d.velocity(x0[i], time_s); });
+    return;
+  }
+  std::vector<Vec3> x(x0.size());
+  move_grid(grid, x0, time_s, x);
+  const RigidVelocity r = grid_velocity(grid, time_s);
+  tbb::parallel_for(std::size_t{0}, x0.size(), [&](std::size_t i) { v[i] = r.at(x[i]); });
 }
 
 }  // namespace mtsflow::motion

@@ -3,11 +3,13 @@
 #include "io/case/case.hpp"
 
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "engine/core/error.hpp"
+#include "engine/motion/prescribed_motion.hpp"
 #include "io/case/case_rom.hpp"
 #include "io/case/case_schema.hpp"
 #include "io/case/schema.hpp"
@@ -99,6 +101,38 @@ void check_structure(const toml::table& doc, const fs::path& folder, Problems& p
                      std::to_string(modes) + " values, found " + std::to_string(k->size()));
 }
 
+/// A deform motion: a box with positive sides, and a one-to-one map (the bound of the
+/// displacement gradient, BoxDeformation::max_displacement_gradient, below 1).
+void check_deform(const toml::table& motion, const std::string& path, Problems& problems) {
+  if (motion["kind"].value_or(std::string()) != "deform") return;
+  const auto lo = vec3(motion.get("box_min_m"));
+  const auto hi = vec3(motion.get("box_max_m"));
+  const auto a = motion["amplitude_m"].value<double>();
+  if (!lo || !hi || !a) return;
+  if (!(hi->x > lo->x && hi->y > lo->y && hi->z > lo->z)) {
+    problems.add(schema::position(motion.get("box_max_m")->source()),
+                 "key '" + path + ".box_max_m': expected every component > box_min_m " +
+                     vec3_text(*lo) + ", found " + vec3_text(*hi));
+    return;
+  }
+  mesh::DeformMotion d;
+  d.min_m = *lo;
+  d.max_m = *hi;
+  d.amplitude_m = *a;
+  d.direction = vec3(motion.get("direction")).value_or(d.direction);
+  d.twist = motion["twist"].value_or(0.0);
+  const double bound = motion::box_deformation(d).max_displacement_gradient();
+  std::ostringstream bound_text;
+  bound_text << std::setprecision(4) << bound;
+  if (!(bound < 1.0))
+    problems.add(schema::position(motion.get("amplitude_m")->source()),
+                 "key '" + path +
+                     ".amplitude_m': expected a deformation that keeps cells from "
+                     "folding (displacement-gradient bound a pi G (|e| + 2 sqrt(3) |b|) < 1), "
+                     "found a bound of " +
+                     bound_text.str() + " for a = " + schema::format_number(*a) + " m");
+}
+
 /// Checks across keys that the schema cannot express.
 void check_grids(const toml::table& doc, const fs::path& folder, Problems& problems) {
   const auto* grids = doc["grid"].as_array();
@@ -124,6 +158,8 @@ void check_grids(const toml::table& doc, const fs::path& folder, Problems& probl
         problems.add(schema::position(axis->source()),
                      "key '" + path + ".motion.axis': expected a non-zero vector, found zero");
     }
+    if (const auto* m = grid->get_as<toml::table>("motion"))
+      check_deform(*m, path + ".motion", problems);
     const auto* mesh = grid->get_as<toml::table>("mesh");
     const auto source = mesh ? (*mesh)["source"].value<std::string>() : std::nullopt;
     if (!source) continue;
@@ -176,6 +212,14 @@ GridSpec read_grid(const toml::table& g, const fs::path& folder) {
         motion["amplitude_deg"].value_or(0.0) * 3.14159265358979323846 / 180.0;
     grid.pitch.frequency_hz = motion["frequency_hz"].value_or(0.0);
     grid.rigid.centre_m = Vec3{};
+  }
+  if (grid.motion == mesh::MotionKind::deform) {
+    grid.deform.min_m = vec3(motion["box_min_m"].node()).value_or(Vec3{});
+    grid.deform.max_m = vec3(motion["box_max_m"].node()).value_or(Vec3{});
+    grid.deform.amplitude_m = motion["amplitude_m"].value_or(0.0);
+    grid.deform.frequency_hz = motion["frequency_hz"].value_or(0.0);
+    grid.deform.direction = vec3(motion["direction"].node()).value_or(Vec3{0.0, 0.0, 1.0});
+    grid.deform.twist = motion["twist"].value_or(0.0);
   }
   return grid;
 }
@@ -281,6 +325,13 @@ fs::path folder_of(const fs::path& file) {
 std::string_view to_string(MeshSource source) {
   for (const auto& [name, value] : mesh_source_names) {
     if (value == source) return name;
+  }
+  return "?";
+}
+
+std::string_view to_string(mesh::MotionKind kind) {
+  for (const auto& [name, value] : motion_kind_names) {
+    if (value == kind) return name;
   }
   return "?";
 }

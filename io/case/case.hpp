@@ -41,8 +41,9 @@ struct GridSpec {
   std::string name;
   MeshSpec mesh;
   mesh::MotionKind motion = mesh::MotionKind::fixed;
-  mesh::RigidMotion rigid;  ///< zero unless motion = rigid
-  mesh::PitchMotion pitch;  ///< unless motion = pitch: zero amplitude
+  mesh::RigidMotion rigid;    ///< zero unless motion = rigid
+  mesh::PitchMotion pitch;    ///< unless motion = pitch: zero amplitude
+  mesh::DeformMotion deform;  ///< unless motion = deform: zero amplitude
 };
 
 /// [structure]: the carrier wing's modal model and its release from a static load.
@@ -167,5 +168,7 @@ Case load_case(const std::filesystem::path& file);
 Case parse_case(std::string_view toml_text, const std::filesystem::path& file_for_messages);
 
 std::string_view to_string(MeshSource source);
+/// The case-file name of a motion kind ("fixed", "rigid", "pitch", "deform").
+std::string_view to_string(mesh::MotionKind kind);
 
 }  // namespace mtsflow::io

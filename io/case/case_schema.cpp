@@ -86,8 +86,21 @@ schema::Key make_case_schema() {
             .when("kind", {"pitch"}),
         floating("amplitude_deg", "deg", "Pitch amplitude: theta(t) = amplitude sin(2 pi f t).")
             .in_range(0.0, 45.0).required().when("kind", {"pitch"}),
-        floating("frequency_hz", "Hz", "Pitch frequency f.").at_least(0.0).required()
-            .when("kind", {"pitch"}),
+        floating("frequency_hz", "Hz", "Frequency f of the pitch or of the deformation.")
+            .at_least(0.0).required().when("kind", {"pitch", "deform"}),
+        float_array("box_min_m", 3, "m", "Deform: lower corner of the box whose points move "
+                    "(docs/theory/flow-solver.md, \"Deforming grids\"); nothing moves outside.")
+            .required().when("kind", {"deform"}),
+        float_array("box_max_m", 3, "m", "Deform: upper corner of the box.").required()
+            .when("kind", {"deform"}),
+        floating("amplitude_m", "m", "Deform: amplitude a of x = x0 + a sin(2 pi f t) [phi(x0) e "
+                 "+ b chi(x0)]; the map must stay one-to-one (checked).").at_least(0.0)
+            .required().when("kind", {"deform"}),
+        float_array("direction", 3, "", "Deform: direction e of the bulge phi(x0) e (not "
+                    "normalised).").default_to(std::vector<double>{0.0, 0.0, 1.0})
+            .when("kind", {"deform"}),
+        floating("twist", "", "Deform: weight b of the twisting field chi(x0).").default_to(0.0)
+            .when("kind", {"deform"}),
       }),
     }),
     table("geometry", "The reference case's geometry (AGARD 445.6 wing and delta-wing store, "

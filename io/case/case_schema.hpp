@@ -29,10 +29,11 @@ inline constexpr std::array<NamedValue<mesh::BoxPattern>, 5> box_pattern_names{{
     {"mixed", mesh::BoxPattern::mixed},
 }};
 
-inline constexpr std::array<NamedValue<mesh::MotionKind>, 3> motion_kind_names{{
+inline constexpr std::array<NamedValue<mesh::MotionKind>, 4> motion_kind_names{{
     {"fixed", mesh::MotionKind::fixed},
     {"rigid", mesh::MotionKind::rigid},
     {"pitch", mesh::MotionKind::pitch},
+    {"deform", mesh::MotionKind::deform},
 }};
 
 /// The root table of a case file.

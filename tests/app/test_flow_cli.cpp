@@ -4,6 +4,7 @@
 // kind, or kinds for markers the grid lacks, exit 1 naming them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -141,6 +142,72 @@ TEST(FlowCli, UnsteadyRunFromTheSteadyStateStaysSteady) {
   const std::vector<double>& cd = h.column("cd");
   ASSERT_GT(cd[0], 0.0);
   for (std::size_t n = 1; n < cd.size(); ++n) EXPECT_NEAR(cd[n], cd[0], 1e-6 * cd[0]) << n;
+}
+
+TEST(FlowCli, UnsteadyRunOnADeformingGridKeepsAUniformStream) {
+  // The box deforms (kind = "deform": swept-volume face speeds, BDF2 GCL) under a uniform
+  // stream along its slip-wall floor: the stream stays uniform, so the floor's pressure load
+  // keeps its t = 0 value to round-off through the command-line path.
+  const fs::path dir = scratch("flow_deforming");
+  std::ofstream(dir / "case.toml") << R"([case]
+name = "deforming-box"
+[time]
+step_s = 0.002
+steps = 6
+[output]
+write_every_steps = 6
+[[grid]]
+name = "box"
+[grid.mesh]
+source = "structured_box"
+element = "mixed"
+min_m = [-1.0, -1.0, -1.0]
+max_m = [1.0, 1.0, 1.0]
+cells = [4, 4, 4]
+perturbation = 0.1
+[grid.motion]
+kind = "deform"
+box_min_m = [-1.0, -1.0, -1.0]
+box_max_m = [1.0, 1.0, 1.0]
+amplitude_m = 0.05
+frequency_hz = 20.0
+twist = 0.3
+[flow]
+mode = "unsteady"
+mach = 0.6
+inner_iterations = 3
+second_order = true
+[[flow.boundary]]
+marker = "zmin"
+kind = "slip_wall"
+[[flow.boundary]]
+marker = "xmin"
+kind = "farfield"
+[[flow.boundary]]
+marker = "xmax"
+kind = "farfield"
+[[flow.boundary]]
+marker = "ymin"
+kind = "farfield"
+[[flow.boundary]]
+marker = "ymax"
+kind = "farfield"
+[[flow.boundary]]
+marker = "zmax"
+kind = "farfield"
+)";
+  const auto r =
+      mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("6 steps of 0.002 s"), std::string::npos) << r.output;
+  const mtsflow::io::HistoryData h =
+      mtsflow::io::read_history((dir / "out" / "history.h5").string());
+  ASSERT_EQ(h.rows(), 7u);
+  for (const char* k : {"cl", "cd", "cm"}) {
+    const std::vector<double>& y = h.column(k);
+    for (std::size_t n = 1; n < y.size(); ++n)
+      EXPECT_NEAR(y[n], y[0], 1e-9 * std::max(1.0, std::abs(y[0]))) << k << " at step " << n;
+  }
 }
 
 TEST(FlowCli, UnsteadyRunOnAPitchingGridKeepsAUniformStream) {

@@ -251,6 +251,60 @@ TEST(CaseFileErrors, BoxCornersAndRadii) {
             "radius_inner_m (0.25), found 0.2");
 }
 
+TEST(CaseFile, DeformMotionIsRead) {
+  const Case c = parse_case(edited(R"(kind = "rigid"
+velocity_m_per_s = [0, 0, -1]
+angular_velocity_rad_per_s = [0, 0.5, 0]
+centre_m = [0, 0, 0.5])",
+                                   R"(kind = "deform"
+box_min_m = [-0.5, -0.5, 0.0]
+box_max_m = [0.5, 0.5, 1.0]
+amplitude_m = 0.02
+frequency_hz = 5.0
+direction = [1.0, 0.0, 0.0]
+twist = 0.25)"),
+                            "dir/ok.toml");
+  const GridSpec& g = c.grids[1];
+  EXPECT_EQ(g.motion, mesh::MotionKind::deform);
+  EXPECT_EQ(to_string(g.motion), "deform");
+  EXPECT_EQ(g.deform.min_m.z, 0.0);
+  EXPECT_EQ(g.deform.max_m.x, 0.5);
+  EXPECT_EQ(g.deform.amplitude_m, 0.02);
+  EXPECT_EQ(g.deform.frequency_hz, 5.0);
+  EXPECT_EQ(g.deform.direction.x, 1.0);
+  EXPECT_EQ(g.deform.twist, 0.25);
+}
+
+TEST(CaseFileErrors, DeformMotionMustKeepCellsFromFolding) {
+  const std::string motion = R"(kind = "rigid"
+velocity_m_per_s = [0, 0, -1]
+angular_velocity_rad_per_s = [0, 0.5, 0]
+centre_m = [0, 0, 0.5])";
+  // Box 1 x 1 x 1: G = sqrt(3), bound = a pi sqrt(3) |e| = 0.2 pi sqrt(3) = 1.088.
+  const std::string m = error_of(edited(motion, R"(kind = "deform"
+box_min_m = [-0.5, -0.5, 0.0]
+box_max_m = [0.5, 0.5, 1.0]
+amplitude_m = 0.2
+frequency_hz = 5.0)"));
+  expect_contains(m,
+                  "dir/bad.toml:35:15: key 'grid[1].motion.amplitude_m': expected a "
+                  "deformation that keeps cells from folding");
+  expect_contains(m, "found a bound of 1.088 for a = 0.2 m");
+  const std::string b = error_of(edited(motion, R"(kind = "deform"
+box_min_m = [-0.5, -0.5, 0.0]
+box_max_m = [0.5, -0.5, 1.0]
+amplitude_m = 0.01
+frequency_hz = 5.0)"));
+  expect_contains(b,
+                  "key 'grid[1].motion.box_max_m': expected every component > box_min_m "
+                  "[-0.5, -0.5, 0], found [0.5, -0.5, 1]");
+  const std::string k = error_of(edited(motion, R"(kind = "deform"
+box_min_m = [-0.5, -0.5, 0.0]
+box_max_m = [0.5, 0.5, 1.0]
+frequency_hz = 5.0)"));
+  expect_contains(k, "amplitude_m");
+}
+
 TEST(CaseFileErrors, MissingMeshFile) {
   const std::string m =
       error_of(edited("source = \"gmsh_sphere_shell\"\nsize_m = 0.12\ncentre_m = [0, 0, 0.5]\n"

@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
 #include "engine/mesh/box_mesh.hpp"
 #include "engine/mesh/quality.hpp"
 #include "engine/motion/deformation.hpp"
+#include "engine/motion/prescribed_motion.hpp"
 
 namespace mtsflow::motion {
 namespace {
@@ -100,6 +103,50 @@ TEST(BoxDeformation, APerturbedMixedGridStaysValidOverACycle) {
     apply_deformation(d, x0, n * period / 16.0, m.points());
     EXPECT_TRUE(mesh::compute_cell_quality(m).inverted.empty()) << n;
   }
+}
+
+TEST(BoxDeformation, NothingMovesOutsideTheBox) {
+  const BoxDeformation d = deformation();
+  for (const Vec3& x : {Vec3{-0.6, 0.6, 1.3}, Vec3{1.6, 0.2, 1.7}, Vec3{0.3, -0.1, 1.1},
+                        Vec3{0.9, 1.3, 1.5}, Vec3{0.1, 0.5, 0.9}, Vec3{1.2, 0.8, 2.5}}) {
+    EXPECT_EQ(norm(d.displacement(x, 0.4)), 0.0);
+    EXPECT_EQ(norm(d.velocity(x, 0.4)), 0.0);
+  }
+}
+
+TEST(PrescribedMotion, DeformKindMovesAndReportsItsPointVelocities) {
+  mesh::ComponentGrid g;
+  g.name = "wing";
+  g.motion = mesh::MotionKind::deform;
+  g.deform = {{-0.5, 0.0, 1.0},
+              {1.5, 1.2, 1.9},
+              0.05,
+              3.0 / (2.0 * std::numbers::pi),
+              {1.0, 0.5, -0.3},
+              0.5};
+  EXPECT_TRUE(moves(g));
+  EXPECT_TRUE(deforms(g));
+  const BoxDeformation d = box_deformation(g.deform);
+  EXPECT_DOUBLE_EQ(d.angular_frequency_rad_per_s, 3.0);
+  const std::vector<Vec3> x0{{0.2, 0.7, 1.4}, {1.0, 0.3, 1.2}, {3.0, 0.5, 1.5}};
+  std::vector<Vec3> x(x0.size()), v(x0.size());
+  const double t = 0.3;
+  move_grid(g, x0, t, x);
+  point_velocities(g, x0, t, v);
+  for (std::size_t k = 0; k < x0.size(); ++k) {
+    EXPECT_EQ(x[k], d.position(x0[k], t));
+    EXPECT_EQ(v[k], d.velocity(x0[k], t));
+  }
+  EXPECT_EQ(x[2], x0[2]);  // outside the box
+  EXPECT_THROW(grid_velocity(g, t), std::logic_error);
+  // For a rigid kind, the point velocities are the rigid field at the moved points.
+  g.motion = mesh::MotionKind::pitch;
+  g.pitch = {{0.0, 1.0, 0.0}, {0.1, 0.0, 0.0}, 0.1, 2.0};
+  EXPECT_FALSE(deforms(g));
+  move_grid(g, x0, t, x);
+  point_velocities(g, x0, t, v);
+  const RigidVelocity r = grid_velocity(g, t);
+  for (std::size_t k = 0; k < x0.size(); ++k) EXPECT_EQ(v[k], r.at(x[k]));
 }
 
 }  // namespace
