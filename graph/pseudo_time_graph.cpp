@@ -17,8 +17,8 @@ PseudoTimeGraph::PseudoTimeGraph(std::vector<Grid> grids)
     then("unsteady_source", [s] { s->unsteady_source(); });
     then("residual_norm", [this, s, g] { norms_[g] = s->residual_norm(); });
     then("time_step", [s] { s->time_step(); });
-    then("lusgs_forward", [s] { s->sweep_forward(); });
-    then("lusgs_backward", [s] { s->sweep_backward(); });
+    then("sweep_forward", [s] { s->sweep_forward(); });
+    then("sweep_backward", [s] { s->sweep_backward(); });
     then("update", [s] { s->update(); });
     then("primitives", [s] { s->primitives(); });
   }

@@ -72,7 +72,10 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
   r_.resize(n);
   du_.resize(n);
   if (implicit_ == ImplicitScheme::lusgs) dstar_.resize(n);
-  if (implicit_ == ImplicitScheme::sgs) sgs_factors_.resize(n);
+  if (implicit_ == ImplicitScheme::sgs) {
+    sgs_factors_.resize(n);
+    sgs_terms_.resize(n);
+  }
   spectral_sum_.resize(n);
   diagonal_.resize(n);
   edge_spectral_.resize(static_cast<std::size_t>(geometry.dual->edges.size()));
@@ -205,6 +208,7 @@ void FlowSolver::time_step() {
         diagonal_[v] = factor * spectral_sum_[v] + c0 * volume[v];
       });
       sgs_factor_diagonal(gas_, *geometry_, {w_, diagonal_, options_.omega}, sgs_factors_);
+      sgs_vertex_terms(gas_, w_, sgs_terms_);
       break;
     }
   }
@@ -216,7 +220,7 @@ void FlowSolver::sweep_forward() {
       lusgs_forward(gas_, *geometry_, {w_, r_, diagonal_, edge_spectral_, options_.omega}, dstar_);
       break;
     case ImplicitScheme::sgs:
-      sgs_forward(gas_, *geometry_, {w_, r_, sgs_factors_, options_.omega}, du_, true);
+      sgs_forward(gas_, *geometry_, {w_, r_, sgs_factors_, sgs_terms_, options_.omega}, du_, true);
       break;
   }
 }
@@ -228,7 +232,7 @@ void FlowSolver::sweep_backward() {
                      du_);
       break;
     case ImplicitScheme::sgs: {
-      const SgsInput in{w_, r_, sgs_factors_, options_.omega};
+      const SgsInput in{w_, r_, sgs_factors_, sgs_terms_, options_.omega};
       sgs_backward(gas_, *geometry_, in, du_);
       for (int k = 1; k < options_.sgs_sweeps; ++k) {
         sgs_forward(gas_, *geometry_, in, du_, false);

@@ -127,7 +127,8 @@ class FlowSolver {
   std::vector<State5> u_, w_, r_, du_, dstar_;  ///< dstar_: LU-SGS only
   /// diagonal_: LU-SGS's D_i, or SGS's V_i / dt_i
   std::vector<double> spectral_sum_, edge_spectral_, diagonal_;
-  std::vector<LuFactors5> sgs_factors_;  ///< SGS only: LU factors of D_i (200 B per vertex)
+  std::vector<LuFactors5> sgs_factors_;    ///< SGS only: LU factors of D_i (200 B per vertex)
+  std::vector<SgsVertexTerms> sgs_terms_;  ///< SGS only: c and H per vertex (16 B per vertex)
   std::optional<GradientOperator> gradient_;
   std::optional<LimiterField> limiter_;
   std::vector<Gradient5> grad_;

@@ -52,18 +52,23 @@ constexpr Matrix5 flux_jacobian(const Gas& gas, const Prim& w, const Vec3& area_
   return a;
 }
 
-/// A dU without forming A.
-constexpr State5 flux_jacobian_times(const Gas& gas, const Prim& w, const Vec3& area_normal,
-                                     double face_speed, const State5& du) {
+/// A dU without forming A, with the total enthalpy h = H(w) given.
+constexpr State5 flux_jacobian_times(const Gas& gas, const Prim& w, double h,
+                                     const Vec3& area_normal, double face_speed, const State5& du) {
   const double gm1 = gas.gamma - 1.0;
   const double v = dot(w.u, area_normal);
   const double vr = v - face_speed;
   const Vec3 dm{du[1], du[2], du[3]};
   const double dp = gm1 * (du[4] - dot(w.u, dm)) + 0.5 * gm1 * dot(w.u, w.u) * du[0];
   const double theta = dot(area_normal, dm) - v * du[0];
-  const double h = total_enthalpy(gas, w);
   const Vec3 mom = theta * w.u + dp * area_normal + vr * dm;
   return {theta + vr * du[0], mom.x, mom.y, mom.z, h * theta + v * dp + vr * du[4]};
+}
+
+/// A dU without forming A.
+constexpr State5 flux_jacobian_times(const Gas& gas, const Prim& w, const Vec3& area_normal,
+                                     double face_speed, const State5& du) {
+  return flux_jacobian_times(gas, w, total_enthalpy(gas, w), area_normal, face_speed, du);
 }
 
 /// A+ (sign > 0) or A- (sign < 0) = (A +- omega rho_A I) / 2.
@@ -74,6 +79,18 @@ inline Matrix5 flux_jacobian_split(const Gas& gas, const Prim& w, const Vec3& ar
   for (double& x : a) x *= 0.5;
   for (std::size_t i = 0; i < 5; ++i) a[6 * i] += 0.5 * (sign > 0.0 ? r : -r);
   return a;
+}
+
+/// The same with the sound speed c = c(w) and total enthalpy h = H(w) given (computed once per
+/// vertex instead of once per neighbour in the sweeps); the same bits as the version below.
+inline State5 split_flux_increment(const Gas& gas, const Prim& w, double c, double h,
+                                   const Vec3& area_normal, double face_speed, const State5& du,
+                                   double sign, double omega) {
+  State5 y = flux_jacobian_times(gas, w, h, area_normal, face_speed, du);
+  const double rho = std::abs(dot(w.u, area_normal) - face_speed) + c * norm(area_normal);
+  const double r = (sign > 0.0 ? 1.0 : -1.0) * omega * rho;
+  for (std::size_t i = 0; i < 5; ++i) y[i] = 0.5 * (y[i] + r * du[i]);
+  return y;
 }
 
 /// A+- dU = (A dU +- omega rho_A dU) / 2 without forming A (the LU-SGS sweep increment).

@@ -96,8 +96,8 @@ State5 right_side(const Gas& gas, const FlowGeometry& g, const SgsInput& in,
     const auto e = static_cast<std::size_t>(graph.edge[s]);
     const Vec3 area = static_cast<double>(graph.sign[s]) * g.dual->edge_area[e];
     const double speed = g.moving() ? graph.sign[s] * g.edge_face_speed[e] : 0.0;
-    const State5 a =
-        split_flux_increment(gas, prim_from_array(in.w[j]), area, speed, du[j], -1.0, in.omega);
+    const State5 a = split_flux_increment(gas, prim_from_array(in.w[j]), in.terms[j].sound_speed,
+                                          in.terms[j].enthalpy, area, speed, du[j], -1.0, in.omega);
     for (std::size_t q = 0; q < 5; ++q) b[q] -= a[q];
   }
   return b;
@@ -134,6 +134,13 @@ State5 lu_solve(const LuFactors5& f, const State5& b) {
     x[r] = y * m[6 * r];
   }
   return x;
+}
+
+void sgs_vertex_terms(const Gas& gas, std::span<const State5> w, std::span<SgsVertexTerms> terms) {
+  for_vertices(w.size(), [&](std::size_t v) {
+    const Prim p = prim_from_array(w[v]);
+    terms[v] = {sound_speed(gas, p), total_enthalpy(gas, p)};
+  });
 }
 
 void sgs_diagonal_blocks(const Gas& gas, const FlowGeometry& g, const SgsDiagonalInput& in,

@@ -51,11 +51,22 @@ void sgs_diagonal_blocks(const Gas& gas, const FlowGeometry& geometry, const Sgs
 void sgs_factor_diagonal(const Gas& gas, const FlowGeometry& geometry, const SgsDiagonalInput& in,
                          std::span<LuFactors5> factors);
 
+/// Per vertex, what the off-diagonal products need of its state: computed once per pseudo-time
+/// step (sgs_vertex_terms) instead of once per neighbour and sweep.
+struct SgsVertexTerms {
+  double sound_speed = 0.0;  ///< c(W_j)
+  double enthalpy = 0.0;     ///< H(W_j)
+};
+
+/// c and H of every vertex's state.
+void sgs_vertex_terms(const Gas& gas, std::span<const State5> w, std::span<SgsVertexTerms> terms);
+
 struct SgsInput {
-  std::span<const State5> w;            ///< primitive state per vertex
-  std::span<const State5> residual;     ///< R per vertex
-  std::span<const LuFactors5> factors;  ///< of D_i per vertex (sgs_factor_diagonal)
-  double omega = 1.5;                   ///< as in SgsDiagonalInput
+  std::span<const State5> w;              ///< primitive state per vertex
+  std::span<const State5> residual;       ///< R per vertex
+  std::span<const LuFactors5> factors;    ///< of D_i per vertex (sgs_factor_diagonal)
+  std::span<const SgsVertexTerms> terms;  ///< per vertex (sgs_vertex_terms)
+  double omega = 1.5;                     ///< as in SgsDiagonalInput
 };
 
 /// The forward half of a symmetric sweep (colours ascending), in place on du. The first sweep of

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "io/hdf5/history.hpp"
@@ -60,6 +61,20 @@ double value_after(const std::string& text, const std::string& label) {
   return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + label.size()));
 }
 
+/// [[flow.boundary]] blocks giving each marker of a structured box its kind: `kinds` for the
+/// named markers, the far field for the rest.
+std::string box_boundaries(const std::vector<std::pair<std::string, std::string>>& kinds) {
+  std::string text;
+  for (const char* marker : {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}) {
+    std::string kind = "farfield";
+    for (const auto& [m, k] : kinds)
+      if (m == marker) kind = k;
+    text +=
+        "[[flow.boundary]]\nmarker = \"" + std::string(marker) + "\"\nkind = \"" + kind + "\"\n";
+  }
+  return text;
+}
+
 TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
   MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("flow_sphere");
@@ -74,7 +89,7 @@ TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   std::ifstream dot(dir / "graph.dot");
   const std::string graph((std::istreambuf_iterator<char>(dot)), std::istreambuf_iterator<char>());
-  EXPECT_NE(graph.find("sphere.lusgs_forward"), std::string::npos);
+  EXPECT_NE(graph.find("sphere.sweep_forward"), std::string::npos);
   const mtsflow::io::HistoryData h =
       mtsflow::io::read_history((dir / "out" / "history.h5").string());
   ASSERT_GT(h.rows(), 10u);
@@ -177,25 +192,7 @@ mode = "unsteady"
 mach = 0.6
 inner_iterations = 3
 second_order = true
-[[flow.boundary]]
-marker = "zmin"
-kind = "slip_wall"
-[[flow.boundary]]
-marker = "xmin"
-kind = "farfield"
-[[flow.boundary]]
-marker = "xmax"
-kind = "farfield"
-[[flow.boundary]]
-marker = "ymin"
-kind = "farfield"
-[[flow.boundary]]
-marker = "ymax"
-kind = "farfield"
-[[flow.boundary]]
-marker = "zmax"
-kind = "farfield"
-)";
+)" + box_boundaries({{"zmin", "slip_wall"}});
   const auto r =
       mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -240,25 +237,7 @@ mode = "unsteady"
 mach = 0.6
 inner_iterations = 3
 second_order = true
-[[flow.boundary]]
-marker = "xmin"
-kind = "farfield"
-[[flow.boundary]]
-marker = "xmax"
-kind = "farfield"
-[[flow.boundary]]
-marker = "ymin"
-kind = "farfield"
-[[flow.boundary]]
-marker = "ymax"
-kind = "farfield"
-[[flow.boundary]]
-marker = "zmin"
-kind = "farfield"
-[[flow.boundary]]
-marker = "zmax"
-kind = "farfield"
-)";
+)" + box_boundaries({});
   const auto r =
       mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
   ASSERT_EQ(r.code, 0) << r.output;

@@ -99,7 +99,9 @@ TEST(SgsSweeps, TwoVertexBlockRowsAreSolvedExactly) {
   sgs_factor_diagonal(gas, g, {w, time_term, omega}, f);
   const std::vector<State5> r = {State5{0.3, -20.0, 4.0, 7.0, 3e4},
                                  State5{-0.1, 11.0, -6.0, 2.0, -5e4}};
-  const SgsInput in{w, r, f, omega};
+  std::vector<SgsVertexTerms> terms(2);
+  sgs_vertex_terms(gas, w, terms);
+  const SgsInput in{w, r, f, terms, omega};
   const State5 b0 = {-r[0][0], -r[0][1], -r[0][2], -r[0][3], -r[0][4]};
   const State5 b1 = {-r[1][0], -r[1][1], -r[1][2], -r[1][3], -r[1][4]};
   // Block row i: D_i dU_i + A-_j(S_ij) dU_j = -R_i.

@@ -151,7 +151,9 @@ TEST(SgsSweeps, SingleVertexIsSolvedInOneSweep) {
   sgs_factor_diagonal(gas, g, {w, time_term, 1.5}, f);
   const std::vector<State5> r = {State5{0.3, -20.0, 4.0, 7.0, 3e4}};
   std::vector<State5> du(1);
-  sgs_solve(gas, g, {w, r, f, 1.5}, du, 1);
+  std::vector<SgsVertexTerms> terms(1);
+  sgs_vertex_terms(gas, w, terms);
+  sgs_solve(gas, g, {w, r, f, terms, 1.5}, du, 1);
   const State5 b = {-0.3, 20.0, -4.0, -7.0, -3e4};
   EXPECT_LT(relative_residual(d[0], du[0], b), 1e-14);
 }

@@ -67,7 +67,7 @@ TEST(PseudoTimeGraph, ReplaysTheSolverStagesBitwise) {
   ASSERT_EQ(t.size(), 22u);
   for (const StageTiming& s : t) EXPECT_EQ(s.calls, 5) << s.name;
   const std::string dot = graph.stages().dot();
-  EXPECT_NE(dot.find("store.lusgs_forward"), std::string::npos);
+  EXPECT_NE(dot.find("store.sweep_forward"), std::string::npos);
   EXPECT_NE(dot.find("background.edge_fluxes"), std::string::npos);
 }
 
