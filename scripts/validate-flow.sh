@@ -56,7 +56,12 @@ for task in "${tasks[@]}"; do
       ;;
     fluxes)
       for f in roe steger_warming van_leer ausm_plus ausm_plus_up; do
-        variant "flux-$f" "$steady" 's/^level = "coarse"/level = "medium"/' "s/^flux = .*/flux = \"$f\"/"
+        # Steger-Warming with SGS diverges to a plateau above CFL ~10 on these grids (first
+        # order too; docs/validation/flow-euler.md): it runs at CFL 10.
+        cfl=1000.0
+        [ "$f" = steger_warming ] && cfl=10.0
+        variant "flux-$f" "$steady" 's/^level = "coarse"/level = "medium"/' "s/^flux = .*/flux = \"$f\"/" \
+          "s/^cfl = .*/cfl = $cfl/"
         run "flux-$f"
       done
       ;;
