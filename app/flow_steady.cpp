@@ -70,7 +70,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       const flow::Coefficients k = loads();
       history.append(it, 0.0,
                      std::vector<double>{norm, drop, cfl, k.lift, k.drag, k.side, k.pitch});
-      if (limited(spec) && !solver.limiter_frozen() && drop >= spec.limiter_freeze_orders) {
+      if (freezes_limiter(spec) && !solver.limiter_frozen() && drop >= spec.limiter_freeze_orders) {
         solver.freeze_limiter(true);
         spdlog::info("limiter frozen at iteration {} (residual dropped {:.2f} orders)", it, drop);
       }

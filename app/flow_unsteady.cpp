@@ -95,7 +95,7 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       const double norm = steady.iterate();
       if (it == 1) first = norm;
       drop = first > 0.0 && norm > 0.0 ? std::log10(first / norm) : 0.0;
-      if (limited(spec) && drop >= spec.limiter_freeze_orders) steady.freeze_limiter(true);
+      if (freezes_limiter(spec) && drop >= spec.limiter_freeze_orders) steady.freeze_limiter(true);
     }
     spdlog::info(
         "initial state: steady flow at t = 0, residual dropped {:.2f} orders in {} "
