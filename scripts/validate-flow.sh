@@ -3,10 +3,11 @@
 # preset if needed, writes case variants and results under build/validation/flow/, and prints
 # the tables reported in docs/validation/flow-euler.md.
 #
-#   bash scripts/validate-flow.sh [steady] [fluxes] [pitching-order] [pitching-lusgs]
-#   (default: all four)
+#   bash scripts/validate-flow.sh [steady] [steady-fine] [fluxes] [pitching-order] [pitching-lusgs]
+#   (default: all five)
 #
 # steady          the steady wing (cases/agard445-wing-steady) on the coarse and medium grids
+# steady-fine     the same on the fine grid (76 619 vertices): the time to 8 orders
 # fluxes          the five flux schemes on the medium grid, steady wing
 # pitching-order  the pitching wing (cases/agard445-wing-pitching) over one period with 20, 40,
 #                 80 and 160 steps per period from the steady state: observed order of the BDF2
@@ -20,7 +21,7 @@ out=$root/build/validation/flow
 mtsflow=${MTSFLOW:-$root/build/release/app/mtsflow}
 python=/usr/bin/python3
 tasks=("$@")
-[ ${#tasks[@]} -eq 0 ] && tasks=(steady fluxes pitching-order pitching-lusgs)
+[ ${#tasks[@]} -eq 0 ] && tasks=(steady steady-fine fluxes pitching-order pitching-lusgs)
 if [ -z "${MTSFLOW:-}" ]; then
   cmake --preset release > /dev/null
   cmake --build --preset release -j "$(nproc)" --target mtsflow > /dev/null
@@ -54,13 +55,20 @@ for task in "${tasks[@]}"; do
       run steady-coarse
       run steady-medium
       ;;
+    steady-fine)
+      variant steady-fine "$steady" 's/^level = "coarse"/level = "fine"/'
+      run steady-fine
+      ;;
     fluxes)
       for f in roe steger_warming van_leer ausm_plus ausm_plus_up; do
-        # Steger-Warming with SGS diverges to a plateau above CFL ~10 on these grids (first
-        # order too; docs/validation/flow-euler.md): it runs at CFL 10.
+        # The same settings for all five: omega = 1.5 (with omega = 1, the case's setting for
+        # Roe, the splittings and AUSM diverge to a plateau at CFL 1000) and 7 orders (the
+        # splittings level off near 7.5; docs/validation/flow-euler.md). AUSM+-up diverges to a
+        # plateau at CFL 1000 even so: it runs at CFL 20.
         cfl=1000.0
-        [ "$f" = steger_warming ] && cfl=10.0
+        [ "$f" = ausm_plus_up ] && cfl=20.0
         variant "flux-$f" "$steady" 's/^level = "coarse"/level = "medium"/' "s/^flux = .*/flux = \"$f\"/" \
+          's/^lusgs_omega = .*/lusgs_omega = 1.5/' 's/^residual_orders = .*/residual_orders = 7.0/' \
           "s/^cfl = .*/cfl = $cfl/"
         run "flux-$f"
       done
@@ -100,7 +108,8 @@ print(f"LU-SGS: {inner:.1f} inner iterations per step, smallest drop {drop:.2f} 
 PY
       ;;
     *)
-      echo "unknown task '$task' (expected steady, fluxes or pitching-order)" >&2
+      echo "unknown task '$task' (expected steady, steady-fine, fluxes, pitching-order or" \
+        "pitching-lusgs)" >&2
       exit 1
       ;;
   esac
