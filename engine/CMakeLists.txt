@@ -4,6 +4,7 @@ add_library(mtsflow_engine
   motion/deformation.cpp
   motion/prescribed_motion.cpp
   motion/rigid_motion.cpp
+  motion/wall_distance.cpp
   mesh/cell_dual.cpp
   mesh/colouring.cpp
   mesh/edges.cpp
@@ -16,7 +17,7 @@ add_library(mtsflow_engine
   mesh/vertex_graph.cpp
 )
 target_include_directories(mtsflow_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mtsflow_engine PUBLIC TBB::tbb PRIVATE mtsflow_options)
+target_link_libraries(mtsflow_engine PUBLIC TBB::tbb PRIVATE embree mtsflow_options)
 add_subdirectory(rigid)
 add_subdirectory(structure)
 add_subdirectory(rom)
