@@ -75,6 +75,32 @@ std::string box_boundaries(const std::vector<std::pair<std::string, std::string>
   return text;
 }
 
+/// An unsteady case: a 2 m mixed box (4^3 cells, perturbed) moving as `motion` (the lines of
+/// its [grid.motion] table) for 6 steps of 2 ms, second-order flow at Mach 0.6 with 3 inner
+/// iterations per step; the [[flow.boundary]] blocks follow (box_boundaries).
+std::string moving_box_case(const std::string& name, int write_every, const std::string& motion) {
+  return "[case]\nname = \"" + name +
+         "\"\n[time]\nstep_s = 0.002\nsteps = 6\n[output]\nwrite_every_steps = " +
+         std::to_string(write_every) + R"(
+[[grid]]
+name = "box"
+[grid.mesh]
+source = "structured_box"
+element = "mixed"
+min_m = [-1.0, -1.0, -1.0]
+max_m = [1.0, 1.0, 1.0]
+cells = [4, 4, 4]
+perturbation = 0.1
+[grid.motion]
+)" + motion +
+         R"([flow]
+mode = "unsteady"
+mach = 0.6
+inner_iterations = 3
+second_order = true
+)";
+}
+
 TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
   MTSFLOW_SKIP_GMSH_UNDER_ASAN();
   const fs::path dir = scratch("flow_sphere");
@@ -164,35 +190,13 @@ TEST(FlowCli, UnsteadyRunOnADeformingGridKeepsAUniformStream) {
   // stream along its slip-wall floor: the stream stays uniform, so the floor's pressure load
   // keeps its t = 0 value to round-off through the command-line path.
   const fs::path dir = scratch("flow_deforming");
-  std::ofstream(dir / "case.toml") << R"([case]
-name = "deforming-box"
-[time]
-step_s = 0.002
-steps = 6
-[output]
-write_every_steps = 6
-[[grid]]
-name = "box"
-[grid.mesh]
-source = "structured_box"
-element = "mixed"
-min_m = [-1.0, -1.0, -1.0]
-max_m = [1.0, 1.0, 1.0]
-cells = [4, 4, 4]
-perturbation = 0.1
-[grid.motion]
-kind = "deform"
+  std::ofstream(dir / "case.toml") << moving_box_case("deforming-box", 6, R"(kind = "deform"
 box_min_m = [-1.0, -1.0, -1.0]
 box_max_m = [1.0, 1.0, 1.0]
 amplitude_m = 0.05
 frequency_hz = 20.0
 twist = 0.3
-[flow]
-mode = "unsteady"
-mach = 0.6
-inner_iterations = 3
-second_order = true
-)" + box_boundaries({{"zmin", "slip_wall"}});
+)") + box_boundaries({{"zmin", "slip_wall"}});
   const auto r =
       mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -211,33 +215,11 @@ TEST(FlowCli, UnsteadyRunOnAPitchingGridKeepsAUniformStream) {
   // A pitching box in a uniform stream: the ALE fluxes balance (GCL), so the loads stay zero and
   // the stream uniform through the whole command-line path (motion, dual rebuild, face speeds).
   const fs::path dir = scratch("flow_pitching");
-  std::ofstream(dir / "case.toml") << R"([case]
-name = "pitching-box"
-[time]
-step_s = 0.002
-steps = 6
-[output]
-write_every_steps = 3
-[[grid]]
-name = "box"
-[grid.mesh]
-source = "structured_box"
-element = "mixed"
-min_m = [-1.0, -1.0, -1.0]
-max_m = [1.0, 1.0, 1.0]
-cells = [4, 4, 4]
-perturbation = 0.1
-[grid.motion]
-kind = "pitch"
+  std::ofstream(dir / "case.toml") << moving_box_case("pitching-box", 3, R"(kind = "pitch"
 centre_m = [0.1, 0.0, 0.0]
 amplitude_deg = 5.0
 frequency_hz = 20.0
-[flow]
-mode = "unsteady"
-mach = 0.6
-inner_iterations = 3
-second_order = true
-)" + box_boundaries({});
+)") + box_boundaries({});
   const auto r =
       mtsflow("--output " + (dir / "out").string() + " run " + (dir / "case.toml").string());
   ASSERT_EQ(r.code, 0) << r.output;
