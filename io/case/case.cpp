@@ -267,6 +267,9 @@ MeshSpec read_mesh(toml::node_view<const toml::node> m, const fs::path& folder) 
   a.growth = m["growth"].value_or(a.growth);
   a.le_spacing_m = m["le_spacing_m"].value_or(a.le_spacing_m);
   a.te_spacing_m = m["te_spacing_m"].value_or(a.te_spacing_m);
+  if (const auto cells = m["cell_type"].value<std::string>()) {
+    p.hexahedra = a.hexahedra = *cells == "hex";
+  }
   return s;
 }
 

@@ -87,6 +87,9 @@ schema::Key make_case_schema() {
         floating("span_m", "m", "Quasi-2-D grids (docs/grids-quasi-2d.md): thickness of the "
                  "one layer of prisms in z; both z planes are the marker \"sides\"." +
                  both(plate.span_m, airfoil.span_m)).above(0.0).when("source", quasi_2d),
+        one_of("cell_type", {"prism", "hex"}, "Quasi-2-D grids: each quadrilateral of the planar "
+               "grid split into two triangles and extruded into two prisms, or extruded whole into "
+               "one hexahedron.").default_to("prism").when("source", quasi_2d),
         floating("first_cell_height_m", "m", "Quasi-2-D grids: wall-normal size of the first "
                  "cell on the plate (y = 0) or the airfoil, exact." +
                  both(plate.first_cell_height_m, airfoil.first_cell_height_m))

@@ -246,6 +246,7 @@ mesh::Mesh generate_gmsh_airfoil(const GmshAirfoilSpec& spec,
   }
   g.cut_points = spec.cells_wake + 1;
   g.mirror_from_i = half;
+  g.hexahedra = spec.hexahedra;
   g.markers = {"airfoil", "farfield"};
   for (int i = 0; i + 1 < g.ni; ++i) {
     const bool surface = i >= spec.cells_wake && i < g.ni - 1 - spec.cells_wake;

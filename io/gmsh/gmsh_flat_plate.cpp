@@ -78,6 +78,7 @@ mesh::Mesh generate_gmsh_flat_plate(const GmshFlatPlateSpec& spec,
     }
   }
   g.mirror_from_i = g.ni;  // one diagonal everywhere
+  g.hexahedra = spec.hexahedra;
   g.markers = {"plate", "plate_upstream", "inflow", "outflow", "top"};
   for (int i = 0; i + 1 < g.ni; ++i) g.south.push_back(i < spec.cells_x_upstream ? 1 : 0);
   g.north.assign(static_cast<std::size_t>(g.ni - 1), 4);

@@ -62,6 +62,7 @@ struct GmshFlatPlateSpec {
   double first_cell_length_m = 5e-3;  ///< streamwise spacing on both sides of x = 0
   double growth_x = 1.1;
   double growth_y = 1.1;
+  bool hexahedra = false;  ///< each quadrilateral extruded whole (true) or split into two prisms
 };
 
 /// The NACA 0012 of the NASA Turbulence Modeling Resource (chord 1 m, leading edge at the origin,
@@ -83,6 +84,7 @@ struct GmshAirfoilSpec {
   double growth = 1.15;
   double le_spacing_m = 2e-3;  ///< surface spacing at the leading edge
   double te_spacing_m = 4e-3;  ///< surface spacing at the trailing edge, first wake spacing
+  bool hexahedra = false;  ///< each quadrilateral extruded whole (true) or split into two prisms
 };
 
 /// Estimated number of tetrahedra (volume over that of a regular tetrahedron of the target size).

@@ -55,13 +55,14 @@ struct Builder {
     return {{{a, b, d}, {b, c, d}}};
   }
 
+  // Also a quadrilateral's corner t[0] between its neighbours t[1] (next) and t[2] (previous).
   void require_counter_clockwise(const std::array<std::array<int, 2>, 3>& t) const {
     const auto p = xy(t[0][0], t[0][1]), q = xy(t[1][0], t[1][1]), r = xy(t[2][0], t[2][1]);
     const double area2 = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
     if (!(area2 > 0.0)) {
-      throw RunError(generator + ": triangle at grid point (" + std::to_string(t[0][0]) + ", " +
-                     std::to_string(t[0][1]) + ") is not counter-clockwise (twice its area " +
-                     std::to_string(area2) + ")");
+      throw RunError(generator + ": triangle or corner at grid point (" + std::to_string(t[0][0]) +
+                     ", " + std::to_string(t[0][1]) +
+                     ") is not counter-clockwise (twice its area " + std::to_string(area2) + ")");
     }
   }
 
@@ -80,6 +81,26 @@ struct Builder {
       }
     }
     gmsh::model::mesh::addNodes(3, volume, tags, coords);
+  }
+
+  // Hexahedra (Gmsh type 5: the bottom quadrilateral counter-clockwise seen from +z, then the top
+  // one), and the side quadrilaterals of marker `sides` (outward: reversed at z = 0).
+  void add_hexahedra(int volume, std::vector<Tag>& side_nodes, Tag& next_tag) const {
+    std::vector<Tag> tags, nodes;
+    for (int j = 0; j + 1 < g.nj; ++j) {
+      for (int i = 0; i + 1 < g.ni; ++i) {
+        const std::array<std::array<int, 2>, 4> q{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+        for (int k = 0; k < 4; ++k)
+          require_counter_clockwise({q[k], q[(k + 1) % 4], q[(k + 3) % 4]});
+        for (const auto& [qi, qj] : q) nodes.push_back(bottom(qi, qj));
+        for (const auto& [qi, qj] : q) nodes.push_back(top(qi, qj));
+        tags.push_back(next_tag++);
+        side_nodes.insert(side_nodes.end(),
+                          {bottom(i, j), bottom(i, j + 1), bottom(i + 1, j + 1), bottom(i + 1, j),
+                           top(i, j), top(i + 1, j), top(i + 1, j + 1), top(i, j + 1)});
+      }
+    }
+    gmsh::model::mesh::addElementsByType(volume, 5, tags, nodes);
   }
 
   // Prisms (Gmsh type 6: the bottom triangle counter-clockwise seen from +z, then the top one),
@@ -160,7 +181,11 @@ mesh::Mesh extrude_planar_grid(const PlanarGrid& grid, double span_m, std::strin
     b.add_nodes(volume, span_m);
     Tag next_tag = 1;
     std::vector<Tag> side_nodes;
-    b.add_prisms(volume, side_nodes, next_tag);
+    if (grid.hexahedra) {
+      b.add_hexahedra(volume, side_nodes, next_tag);
+    } else {
+      b.add_prisms(volume, side_nodes, next_tag);
+    }
     const auto quads = b.boundary_quads();
     for (std::size_t k = 0; k < grid.markers.size(); ++k) {
       if (quads[k].empty()) {
@@ -168,7 +193,11 @@ mesh::Mesh extrude_planar_grid(const PlanarGrid& grid, double span_m, std::strin
       }
       add_surface(grid.markers[k], 3, quads[k], 4, next_tag);
     }
-    add_surface("sides", 2, side_nodes, 3, next_tag);
+    if (grid.hexahedra) {
+      add_surface("sides", 3, side_nodes, 4, next_tag);
+    } else {
+      add_surface("sides", 2, side_nodes, 3, next_tag);
+    }
     const int fluid = gmsh::model::addPhysicalGroup(3, {volume});
     gmsh::model::setPhysicalName(3, fluid, "fluid");
   });

@@ -378,6 +378,7 @@ cells_y = 96
 first_cell_height_m = 4e-6
 growth_y = 1.15
 span_m = 0.02
+cell_type = "hex"
 [[grid]]
 name = "naca0012"
 [grid.mesh]
@@ -398,6 +399,7 @@ TEST(CaseFile, QuasiTwoDimensionalGridsAreRead) {
   EXPECT_DOUBLE_EQ(plate.flat_plate.first_cell_height_m, 4e-6);
   EXPECT_DOUBLE_EQ(plate.flat_plate.growth_y, 1.15);
   EXPECT_DOUBLE_EQ(plate.flat_plate.span_m, 0.02);
+  EXPECT_TRUE(plate.flat_plate.hexahedra);
   const GmshFlatPlateSpec plate_defaults;  // absent keys keep the generator's defaults
   EXPECT_DOUBLE_EQ(plate.flat_plate.plate_length_m, plate_defaults.plate_length_m);
   EXPECT_DOUBLE_EQ(plate.flat_plate.upstream_m, plate_defaults.upstream_m);
@@ -417,21 +419,26 @@ TEST(CaseFile, QuasiTwoDimensionalGridsAreRead) {
   EXPECT_EQ(airfoil.airfoil.cells_wake, airfoil_defaults.cells_wake);
   EXPECT_DOUBLE_EQ(airfoil.airfoil.growth, airfoil_defaults.growth);
   EXPECT_DOUBLE_EQ(airfoil.airfoil.le_spacing_m, airfoil_defaults.le_spacing_m);
+  EXPECT_FALSE(airfoil.airfoil.hexahedra);  // the default: prisms
 }
 
 TEST(CaseFileErrors, QuasiTwoDimensionalGridKeysAreChecked) {
   std::string text = quasi_2d_case;
   text.replace(text.find("growth_y = 1.15"), 15, "growth_y = 0.9");
   text.replace(text.find("cells_airfoil = 256"), 19, "cells_airfoil = 255");
-  text.replace(text.find("farfield_chords = 500"), 21, "farfield_chords = 500\ncells_y = 8");
+  text.replace(text.find("farfield_chords = 500"), 21,
+               "farfield_chords = 500\ncells_y = 8\ncell_type = \"tet\"");
   const std::string m = error_of(text);
   expect_contains(m,
                   "dir/bad.toml:12:12: key 'grid[0].mesh.growth_y': expected a float in [1, 1.5], "
                   "found 0.9");
   expect_contains(m,
-                  "dir/bad.toml:20:17: key 'grid[1].mesh.cells_airfoil': expected an even integer "
+                  "dir/bad.toml:22:17: key 'grid[1].mesh.cells_airfoil': expected an even integer "
                   "(cells on the lower and upper surface alike), found 255");
   expect_contains(m, "key 'grid[1].mesh.cells_y' is not used when source = 'gmsh_airfoil'");
+  expect_contains(m,
+                  "dir/bad.toml:21:13: key 'grid[1].mesh.cell_type': expected one of 'prism', "
+                  "'hex', found \"tet\"");
 }
 
 }  // namespace

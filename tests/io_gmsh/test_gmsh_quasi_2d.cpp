@@ -1,6 +1,7 @@
 // Quasi-2-D grids: the grading of a direction, the TMR flat plate and the TMR NACA 0012 C-grid
-// (every cell a prism, the project's grid checks, markers where they belong, the exact first
-// spacing and growth, the airfoil ordinates, the sharp trailing edge, bad input).
+// (every cell a prism or, when asked, a hexahedron; the project's grid checks, markers where they
+// belong, the exact first spacing and growth, the airfoil ordinates, the sharp trailing edge, bad
+// input).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -203,6 +204,27 @@ TEST(GmshFlatPlate, DefaultGridIsAllPrismsAndPassesTheGridChecks) {
   EXPECT_LT(relative(test::total_volume(m), volume), 1e-12);
 }
 
+// The hexahedral grid has the prism grid's points, half its cells and the same markers with the
+// same areas; every face of every hexahedron is planar here, so the volume is exact.
+TEST(GmshFlatPlate, HexahedralGridHasThePrismGridsPointsAndPassesTheGridChecks) {
+  GmshFlatPlateSpec s;
+  s.hexahedra = true;
+  const Mesh m = generate_gmsh_flat_plate(s);
+  const Mesh& prisms = default_plate();
+  const int nx = s.cells_x_plate + s.cells_x_upstream, ny = s.cells_y;
+  EXPECT_EQ(m.cell_count(), nx * ny);
+  EXPECT_EQ(m.cell_type_counts()[static_cast<int>(mesh::CellType::hex)], m.cell_count());
+  expect_valid_grid(m, "hexahedral flat plate");
+  ASSERT_EQ(m.point_count(), prisms.point_count());
+  for (Index p = 0; p < m.point_count(); ++p) ASSERT_EQ(m.point(p), prisms.point(p)) << p;
+  EXPECT_EQ(marker_names(m), marker_names(prisms));
+  for (const std::string& name : marker_names(m)) {
+    EXPECT_LT(relative(marker_faces(m, name).area, marker_faces(prisms, name).area), 1e-12) << name;
+  }
+  EXPECT_EQ(marker_faces(m, "sides").faces, 2 * nx * ny);
+  EXPECT_LT(relative(test::total_volume(m), test::total_volume(prisms)), 1e-12);
+}
+
 TEST(GmshFlatPlate, MarkersLieWhereTheyShould) {
   const GmshFlatPlateSpec s;
   const Mesh& m = default_plate();
@@ -357,6 +379,23 @@ TEST(GmshAirfoil, DefaultGridIsAllPrismsAndPassesTheGridChecks) {
   expect_valid_grid(m, "airfoil");
   EXPECT_EQ(marker_names(m), (std::vector<std::string>{"airfoil", "farfield", "sides"}));
   EXPECT_EQ(distinct(m, &Vec3::z), (std::vector<double>{0.0, s.span_m}));
+}
+
+TEST(GmshAirfoil, HexahedralGridHasThePrismGridsPointsAndPassesTheGridChecks) {
+  GmshAirfoilSpec s;
+  s.hexahedra = true;
+  const Mesh m = generate_gmsh_airfoil(s);
+  const Mesh& prisms = default_airfoil();
+  const int ni = 2 * (s.cells_wake + s.cells_airfoil / 2) + 1, nj = s.cells_normal + 1;
+  EXPECT_EQ(m.cell_count(), (ni - 1) * (nj - 1));
+  EXPECT_EQ(m.cell_type_counts()[static_cast<int>(mesh::CellType::hex)], m.cell_count());
+  expect_valid_grid(m, "hexahedral airfoil");
+  ASSERT_EQ(m.point_count(), prisms.point_count());
+  for (Index p = 0; p < m.point_count(); ++p) ASSERT_EQ(m.point(p), prisms.point(p)) << p;
+  for (const std::string& name : marker_names(prisms)) {
+    EXPECT_LT(relative(marker_faces(m, name).area, marker_faces(prisms, name).area), 1e-12) << name;
+  }
+  EXPECT_LT(relative(test::total_volume(m), test::total_volume(prisms)), 1e-12);
 }
 
 TEST(GmshAirfoil, SurfacePointsSatisfyTheThicknessFormula) {
