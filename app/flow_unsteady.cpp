@@ -67,7 +67,7 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       }
       x_n.assign(g.grid.mesh.points().begin(), g.grid.mesh.points().end());
       motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
-      g.dual = mesh::build_median_dual(g.grid.mesh);
+      g.dual = mesh::build_median_dual(g.grid.mesh, !g.dual.cell_pieces.empty());
       previous.edge.swap(swept.edge);
       previous.boundary.swap(swept.boundary);
       swept = mesh::compute_swept_volumes(g.grid.mesh, g.dual, x_n, g.grid.mesh.points());
@@ -76,7 +76,7 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
                                     geometry.boundary_face_speed, geometry.vertex_velocity);
     } else {
       motion::move_grid(g.grid, x0, t, g.grid.mesh.points());
-      g.dual = mesh::build_median_dual(g.grid.mesh);
+      g.dual = mesh::build_median_dual(g.grid.mesh, !g.dual.cell_pieces.empty());
       motion::rigid_face_speeds(g.dual, g.grid.mesh.points(), motion::grid_velocity(g.grid, t),
                                 geometry.edge_face_speed, geometry.boundary_face_speed,
                                 geometry.vertex_velocity);

@@ -87,7 +87,8 @@ class GridModule final : public RunModule {
       });
       done.push_back(g.add("metrics " + grids_[k].grid.name,
                            [this, k] {
-                             grids_[k].dual = mesh::build_median_dual(grids_[k].grid.mesh);
+                             grids_[k].dual = mesh::build_median_dual(
+                                 grids_[k].grid.mesh, !grids_[k].dual.cell_pieces.empty());
                              measure(grids_[k], state_[k]);
                              if (!(state_[k].closure < 1e-10))
                                throw RunError(fmt::format(

@@ -98,7 +98,7 @@ mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const Gri
   throw std::logic_error("make_grid_mesh: unknown mesh source");
 }
 
-PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source) {
+PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source, bool cell_pieces) {
   const auto t0 = std::chrono::steady_clock::now();
   PreparedGrid g;
   g.boundary = mesh::prepare_boundary(mesh, source);
@@ -111,7 +111,7 @@ PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source) {
   g.renumber = mesh::renumber_rcm(mesh);
   g.cell_quality = mesh::compute_cell_quality(mesh);
   g.quality = mesh::summarize_quality(mesh, g.cell_quality);
-  g.dual = mesh::build_median_dual(mesh);
+  g.dual = mesh::build_median_dual(mesh, cell_pieces);
   g.colouring = mesh::colour_edges(g.dual.edges, mesh.point_count());
   g.grid.mesh = std::move(mesh);
   g.prepare_seconds = seconds_since(t0);
@@ -130,7 +130,7 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
     const std::string source = spec.mesh.source == io::MeshSource::file
                                    ? spec.mesh.file.string()
                                    : c.file.string() + ": grid '" + spec.name + "'";
-    PreparedGrid g = prepare_grid(std::move(m), source);
+    PreparedGrid g = prepare_grid(std::move(m), source, c.flow && c.flow->model == "sst");
     g.grid.name = spec.name;
     g.grid.motion = spec.motion;
     g.grid.rigid = spec.rigid;

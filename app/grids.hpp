@@ -45,7 +45,8 @@ geometry::ReferenceGeometry reference_geometry(const io::Case& c);
 mesh::Mesh make_grid_mesh(const io::Case& c, const io::GridSpec& spec, const GridOptions& options);
 
 /// Prepares a mesh; `source` names it in error messages (an inverted element is an InputError).
-PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source);
+/// cell_pieces: the dual also carries its edge faces' cell pieces (the SST equations' diffusion).
+PreparedGrid prepare_grid(mesh::Mesh mesh, const std::string& source, bool cell_pieces = false);
 
 /// Makes and prepares every grid of the case and writes each, as prepared, to
 /// mesh_folder/GRID.msh.

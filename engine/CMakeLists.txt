@@ -9,6 +9,7 @@ add_library(mtsflow_engine
   mesh/colouring.cpp
   mesh/edges.cpp
   mesh/median_dual.cpp
+  mesh/cell_pieces.cpp
   mesh/mesh.cpp
   mesh/prism_layer.cpp
   mesh/prism_layer_checks.cpp

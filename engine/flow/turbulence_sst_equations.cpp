@@ -88,8 +88,8 @@ SstResidualInput input(const SstContext& ctx, std::span<const double> k,
                        std::span<const Vec3> grad_omega, std::span<const double> distance,
                        std::span<const double> f1, std::span<const double> eddy,
                        const SstFreestream& farfield) {
-  return {ctx.w,    ctx.grad, ctx.viscosity, k,       omega, grad_k, grad_omega,
-          distance, f1,       eddy,          farfield};
+  return {ctx.w,    ctx.grad, ctx.viscosity, k,        omega, grad_k, grad_omega,
+          distance, f1,       eddy,          farfield, {},    {}};
 }
 
 }  // namespace
@@ -112,8 +112,18 @@ void SstEquations::residual(const SstContext& ctx, std::span<double> eddy) {
   impose_wall_values(ctx.w, ctx.viscosity);
   ctx.gradient->compute(std::span<const double>(k_), std::span<Vec3>(grad_k_));
   ctx.gradient->compute(std::span<const double>(omega_), std::span<Vec3>(grad_omega_));
-  const SstResidualInput in =
+  SstResidualInput in =
       input(ctx, k_, omega_, grad_k_, grad_omega_, distance_, f1_, eddy, farfield_);
+  const mesh::EdgeCellPieces& pieces = geometry_->dual->cell_pieces;
+  if (!pieces.empty()) {
+    // The dual is rebuilt when the grid moves: its pieces may be new, the cells are the same.
+    cell_grad_k_.resize(static_cast<std::size_t>(pieces.cell_count()));
+    cell_grad_omega_.resize(cell_grad_k_.size());
+    mesh::cell_gradients(pieces, k_, cell_grad_k_);
+    mesh::cell_gradients(pieces, omega_, cell_grad_omega_);
+    in.cell_grad_k = cell_grad_k_;
+    in.cell_grad_omega = cell_grad_omega_;
+  }
   sst_vertex_terms(c_, in, f1_, eddy);
   const SstResidualOutput out{
       edge_mass_,

@@ -85,6 +85,7 @@ class SstEquations {
   std::vector<double> distance_;
   std::vector<double> k_, omega_, rho_k_, rho_omega_, f1_;
   std::vector<Vec3> grad_k_, grad_omega_;
+  std::vector<Vec3> cell_grad_k_, cell_grad_omega_;  ///< per cell, with the dual's cell pieces
   std::vector<double> edge_mass_, edge_diffusion_k_, edge_diffusion_omega_;
   std::vector<double> residual_k_, residual_omega_, outflow_k_, outflow_omega_;
   std::vector<double> jacobian_k_, jacobian_omega_, diagonal_, delta_;

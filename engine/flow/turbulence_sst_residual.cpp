@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "engine/flow/vertex_loops.hpp"
 
@@ -51,48 +53,93 @@ void add_sst_edge_fluxes(const SstConstants& c, const FlowGeometry& g, const Sst
   clear(out.k);
   clear(out.omega);
   const bool moving = g.moving();
-  // One equation's edge flux: convection and the diffusion with the coefficient c_f, whose
-  // non-orthogonal correction is limited to a fraction of the edge-normal part.
+  const bool element_based = !d.cell_pieces.empty();
+  if (element_based &&
+      (in.cell_grad_k.size() != static_cast<std::size_t>(d.cell_pieces.cell_count()) ||
+       in.cell_grad_omega.size() != in.cell_grad_k.size()))
+    throw std::logic_error(
+        "add_sst_edge_fluxes: one cell gradient of k and of omega per cell expected");
+  // One equation's edge flux, convection minus `diffusion` (c_f times the face's normal
+  // gradient times its area), and its implicit coefficients.
+  const auto scatter = [&](const SstEquationOutput& o, std::size_t e, std::size_t i, std::size_t j,
+                           double m, double phi_i, double phi_j, double diffusion,
+                           double inverse_length, double coefficient) {
+    const double f = std::max(m, 0.0) * phi_i + std::min(m, 0.0) * phi_j - diffusion;
+    o.residual[i] += f;
+    o.residual[j] -= f;
+    const double a = coefficient * norm(d.edge_area[e]) * inverse_length;
+    o.edge_diffusion[e] = a;
+    o.outflow_sum[i] += std::max(m, 0.0) + a;
+    o.outflow_sum[j] += std::max(-m, 0.0) + a;
+  };
+  // Edge-based: the non-orthogonal correction limited to a fraction of the edge-normal part.
   const double limit = c.diffusion_correction_limit;
-  const auto add = [&](const SstEquationOutput& o, std::size_t e, std::size_t i, std::size_t j,
-                       double m, double phi_i, double phi_j, const Vec3& grad_i, const Vec3& grad_j,
-                       const Vec3& unit, double inverse_length, double coefficient) {
+  const auto edge_based = [&](std::size_t e, double phi_i, double phi_j, const Vec3& grad_i,
+                              const Vec3& grad_j, const Vec3& unit, double inverse_length) {
     const Vec3& s = d.edge_area[e];
     const double normal_area = dot(unit, s);
     const double orthogonal = (phi_j - phi_i) * inverse_length * normal_area;
     const Vec3 mean = 0.5 * (grad_i + grad_j);
     const double bound = limit * std::abs(orthogonal);
-    const double correction =
-        std::clamp(dot(mean, s) - dot(mean, unit) * normal_area, -bound, bound);
-    const double f = std::max(m, 0.0) * phi_i + std::min(m, 0.0) * phi_j -
-                     coefficient * (orthogonal + correction);
-    o.residual[i] += f;
-    o.residual[j] -= f;
-    const double a = coefficient * norm(s) * inverse_length;
-    o.edge_diffusion[e] = a;
-    o.outflow_sum[i] += std::max(m, 0.0) + a;
-    o.outflow_sum[j] += std::max(-m, 0.0) + a;
+    return orthogonal + std::clamp(dot(mean, s) - dot(mean, unit) * normal_area, -bound, bound);
   };
-  for_edges_by_colour(g, [&](std::size_t e) {
-    const auto i = static_cast<std::size_t>(d.edges.i[e]);
-    const auto j = static_cast<std::size_t>(d.edges.j[e]);
-    const State5& wi = in.w[i];
-    const State5& wj = in.w[j];
-    const double rho = 0.5 * (wi[0] + wj[0]);
-    const Vec3 u = 0.5 * (velocity(wi) + velocity(wj));
-    const double m = rho * (dot(u, d.edge_area[e]) - (moving ? g.edge_face_speed[e] : 0.0));
-    out.edge_mass_flux[e] = m;
-    const Vec3 x = g.points[j] - g.points[i];
-    const double inverse_length = 1.0 / norm(x);
-    const Vec3 unit = inverse_length * x;
-    const double mu = 0.5 * (in.viscosity[i] + in.viscosity[j]);
-    const double mu_t = 0.5 * (in.eddy[i] + in.eddy[j]);
-    const double f1 = 0.5 * (in.f1[i] + in.f1[j]);
-    add(out.k, e, i, j, m, in.k[i], in.k[j], in.grad_k[i], in.grad_k[j], unit, inverse_length,
-        sst_diffusion_coefficient_k(c, mu, mu_t, f1));
-    add(out.omega, e, i, j, m, in.omega[i], in.omega[j], in.grad_omega[i], in.grad_omega[j], unit,
-        inverse_length, sst_diffusion_coefficient_omega(c, mu, mu_t, f1));
-  });
+  // Element-based: on each cell piece S_c of the face, the cell's gradient with its component
+  // along the edge replaced by the two-point difference,
+  //   sum_c [g_c . S_c + ((phi_j - phi_i) / |d| - g_c . e) (e . S_c)]
+  //   = (phi_j - phi_i) (e . S) / |d| + sum_c g_c . (S_c - (e . S_c) e),
+  // consistent (exact for linear phi), and it sees the modes that a cell's averaged gradient
+  // does not (a hexahedron's hourglass modes).
+  const mesh::EdgeCellPieces& pieces = d.cell_pieces;
+  const auto cell_based = [&](std::size_t e, double phi_i, double phi_j,
+                              std::span<const Vec3> cell_grad, const Vec3& unit,
+                              double inverse_length) {
+    double sum = (phi_j - phi_i) * inverse_length * dot(unit, d.edge_area[e]);
+    for (auto p = pieces.edge_first[e]; p < pieces.edge_first[e + 1]; ++p) {
+      const auto at = static_cast<std::size_t>(p);
+      const Vec3& s = pieces.area[at];
+      sum += dot(cell_grad[static_cast<std::size_t>(pieces.cell[at])], s - dot(unit, s) * unit);
+    }
+    return sum;
+  };
+  // The edge loop, with the diffusion discretisation chosen once: normal_gradients(e, i, j,
+  // unit, inverse_length) returns the face's normal-gradient sums of k and omega.
+  const auto loop = [&](auto&& normal_gradients) {
+    for_edges_by_colour(g, [&](std::size_t e) {
+      const auto i = static_cast<std::size_t>(d.edges.i[e]);
+      const auto j = static_cast<std::size_t>(d.edges.j[e]);
+      const State5& wi = in.w[i];
+      const State5& wj = in.w[j];
+      const double rho = 0.5 * (wi[0] + wj[0]);
+      const Vec3 u = 0.5 * (velocity(wi) + velocity(wj));
+      const double m = rho * (dot(u, d.edge_area[e]) - (moving ? g.edge_face_speed[e] : 0.0));
+      out.edge_mass_flux[e] = m;
+      const Vec3 x = g.points[j] - g.points[i];
+      const double inverse_length = 1.0 / norm(x);
+      const Vec3 unit = inverse_length * x;
+      const double mu = 0.5 * (in.viscosity[i] + in.viscosity[j]);
+      const double mu_t = 0.5 * (in.eddy[i] + in.eddy[j]);
+      const double f1 = 0.5 * (in.f1[i] + in.f1[j]);
+      const double ck = sst_diffusion_coefficient_k(c, mu, mu_t, f1);
+      const double cw = sst_diffusion_coefficient_omega(c, mu, mu_t, f1);
+      const auto [gk, gw] = normal_gradients(e, i, j, unit, inverse_length);
+      scatter(out.k, e, i, j, m, in.k[i], in.k[j], ck * gk, inverse_length, ck);
+      scatter(out.omega, e, i, j, m, in.omega[i], in.omega[j], cw * gw, inverse_length, cw);
+    });
+  };
+  if (element_based) {
+    loop([&](std::size_t e, std::size_t i, std::size_t j, const Vec3& unit, double inverse_length) {
+      return std::pair{
+          cell_based(e, in.k[i], in.k[j], in.cell_grad_k, unit, inverse_length),
+          cell_based(e, in.omega[i], in.omega[j], in.cell_grad_omega, unit, inverse_length)};
+    });
+  } else {
+    loop([&](std::size_t e, std::size_t i, std::size_t j, const Vec3& unit, double inverse_length) {
+      return std::pair{
+          edge_based(e, in.k[i], in.k[j], in.grad_k[i], in.grad_k[j], unit, inverse_length),
+          edge_based(e, in.omega[i], in.omega[j], in.grad_omega[i], in.grad_omega[j], unit,
+                     inverse_length)};
+    });
+  }
 }
 
 void add_sst_boundary_fluxes(const FlowGeometry& g, const SstResidualInput& in,

@@ -6,14 +6,23 @@
 // with, on the dual face of edge ij (S_ij from i to j, d = x_j - x_i, s_ij the ALE face speed),
 //   m_ij = rho_f (u_f . S_ij - s_ij),  rho_f, u_f the averages of the two vertices,
 //   F_c  = max(m_ij, 0) phi_i + min(m_ij, 0) phi_j                   (first-order upwind),
-//   F_d  = c_f (O + clamp(C, -L |O|, L |O|)),  c_f = mu_f + sigma_phi(F1_f) mu_t,f (averages),
+//   F_d  = c_f [(phi_j - phi_i) (e . S_ij) / |d| + sum_c g_c . (S_ij,c - (e . S_ij,c) e)],
+//   c_f = mu_f + sigma_phi(F1_f) mu_t,f (averages), d = x_j - x_i, e = d / |d|,
+// the element-based flux over the cell pieces S_ij,c of the dual face, each with its cell's
+// Green-Gauss gradient g_c (mesh/cell_pieces.hpp) whose component along the edge is replaced by
+// the two-point difference (exact for linear phi; it damps the hexahedra's hourglass modes, which
+// the cells' averaged gradients do not see; on quadrilaterals split into right triangles it is
+// the 5-point stencil), when the dual carries its cell pieces (the solver asks for them with
+// SST); otherwise, the edge-based
+//   F_d  = c_f (O + clamp(C, -L |O|, L |O|)),
 //   O    = (phi_j - phi_i) (e . S_ij) / |d|,  e = d / |d|           (the edge-normal part),
 //   C    = g . S_ij - (g . e)(e . S_ij),  g = (grad phi_i + grad phi_j) / 2  (its correction),
 // the edge-corrected face gradient of SA with its non-orthogonal correction limited to
 // L = diffusion_correction_limit (0.5) times the edge-normal part (OpenFOAM's "limited
 // corrected 0.33"). Unlimited, the correction's averaged tangential gradient drove omega to zero
 // next to the leading edge of the TMR plate, where omega's wall value is 5 orders above its
-// neighbours';
+// neighbours'; limited, it loses the wall-normal diffusion that the diagonal and streamwise faces
+// of split quadrilaterals carry (a third of it; turbulence.md section 6.1);
 // on a far-field face, with m_b = rho_i (u_i . S_b,i - s_b,i),
 //   F_b  = max(m_b, 0) phi_i + min(m_b, 0) phi_inf                   (no diffusion),
 // no flux through symmetry, slip and no-slip walls, nothing on interfaces; and the point sources
@@ -47,6 +56,10 @@ struct SstResidualInput {
   std::span<const double> f1;             ///< F1 per vertex (sst_vertex_terms)
   std::span<const double> eddy;           ///< mu_t per vertex, Pa s (sst_vertex_terms)
   SstFreestream farfield;
+  /// Element-based diffusion (the dual has cell pieces): grad_c k and grad_c omega per cell
+  /// (mesh::cell_gradients); empty otherwise.
+  std::span<const Vec3> cell_grad_k;
+  std::span<const Vec3> cell_grad_omega;
 };
 
 /// The residual and implicit coefficients of one equation (k or omega).

@@ -45,7 +45,7 @@ BoundaryMetrics marker_metrics(const Mesh& mesh, Index marker) {
 
 }  // namespace
 
-MedianDual build_median_dual(const Mesh& mesh) {
+MedianDual build_median_dual(const Mesh& mesh, bool with_cell_pieces) {
   MedianDual dual;
   const VertexCells around = vertex_cells(mesh);
   dual.edges = extract_edges(mesh, around);
@@ -114,6 +114,7 @@ MedianDual build_median_dual(const Mesh& mesh) {
   dual.boundary.resize(mesh.marker_count());
   tbb::parallel_for(Index{0}, mesh.marker_count(),
                     [&](Index m) { dual.boundary[m] = marker_metrics(mesh, m); });
+  if (with_cell_pieces) dual.cell_pieces = build_edge_cell_pieces(mesh, dual.edges);
   return dual;
 }
 

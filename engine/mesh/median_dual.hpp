@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/vec3.hpp"
+#include "engine/mesh/cell_pieces.hpp"
 #include "engine/mesh/edges.hpp"
 #include "engine/mesh/mesh.hpp"
 
@@ -28,10 +29,14 @@ struct MedianDual {
   std::vector<Vec3> edge_moment;
   std::vector<double> volume;             ///< dual control volume of each vertex
   std::vector<BoundaryMetrics> boundary;  ///< one per mesh marker, in marker order
+  /// The edge faces' cell pieces and the cells' gradients (cell_pieces.hpp), for element-based
+  /// diffusion (the SST equations); empty unless asked for.
+  EdgeCellPieces cell_pieces;
 };
 
 /// Requires outward-oriented boundary faces (prepare_boundary) for the boundary area vectors.
-MedianDual build_median_dual(const Mesh& mesh);
+/// with_cell_pieces: also the edge faces' cell pieces (build_edge_cell_pieces).
+MedianDual build_median_dual(const Mesh& mesh, bool with_cell_pieces = false);
 
 /// Sum over vertices of |closure residual| / (sum of |area| at the vertex), maximum over
 /// vertices: the residual is sum of outward edge area vectors plus boundary area vectors.

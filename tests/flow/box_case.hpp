@@ -24,9 +24,11 @@ struct Box {
 };
 
 /// A perturbed mixed box 2 x 1 x 1 m; markers ymin/ymax as `sides`, zmin as `floor`, the rest
-/// far field.
+/// far field; cell_pieces: the dual carries its cell pieces (the SST equations' element-based
+/// diffusion).
 inline std::unique_ptr<Box> make_box(BoundaryKind sides, BoundaryKind floor, int n = 6,
-                                     mesh::BoxPattern pattern = mesh::BoxPattern::mixed) {
+                                     mesh::BoxPattern pattern = mesh::BoxPattern::mixed,
+                                     bool cell_pieces = false) {
   auto b = std::make_unique<Box>();
   mesh::BoxSpec s;
   s.max_m = {2.0, 1.0, 1.0};
@@ -35,7 +37,7 @@ inline std::unique_ptr<Box> make_box(BoundaryKind sides, BoundaryKind floor, int
   s.perturbation = 0.15;
   b->mesh = mesh::make_box_mesh(s);
   mesh::prepare_boundary(b->mesh, "box");
-  b->dual = mesh::build_median_dual(b->mesh);
+  b->dual = mesh::build_median_dual(b->mesh, cell_pieces);
   b->geometry = make_flow_geometry(b->mesh.points(), b->dual, [&](const std::string& m) {
     if (m == "ymin" || m == "ymax") return sides;
     if (m == "zmin") return floor;

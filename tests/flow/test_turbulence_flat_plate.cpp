@@ -43,7 +43,7 @@ double graded(double k, int cells) {
   return height_m * (std::pow(r, k) - 1.0) / (std::pow(r, cells) - 1.0);
 }
 
-std::unique_ptr<Plate> make_plate(int nx, int nz) {
+std::unique_ptr<Plate> make_plate(int nx, int nz, bool cell_pieces) {
   auto p = std::make_unique<Plate>();
   mesh::BoxSpec s;
   s.max_m = {1.0, 1.0, 1.0};
@@ -55,7 +55,7 @@ std::unique_ptr<Plate> make_plate(int nx, int nz) {
     x = {plate_length_m * std::pow(x.x, 1.5), 0.02 * x.y, graded(x.z * nz, nz)};
   }
   mesh::prepare_boundary(p->mesh, "plate");
-  p->dual = mesh::build_median_dual(p->mesh);
+  p->dual = mesh::build_median_dual(p->mesh, cell_pieces);
   p->geometry = make_flow_geometry(p->mesh.points(), p->dual, [](const std::string& m) {
     if (m == "ymin" || m == "ymax") return BoundaryKind::symmetry;
     if (m == "zmin") return BoundaryKind::no_slip_wall;
@@ -85,7 +85,7 @@ void expect_turbulent_plate(FlowModel model) {
   const double pressure =
       reynolds_pressure(gas, o.transport, mach, temperature, reynolds, plate_length_m);
   const Prim inf = freestream_state(gas, {mach, 0.0, 0.0, pressure, temperature});
-  const auto plate = make_plate(16, 24);
+  const auto plate = make_plate(16, 24, model == FlowModel::sst);
   FlowSolver solver(gas, plate->geometry, inf, o);
   std::vector<double> d;
   for (const Vec3& x : plate->mesh.points()) d.push_back(x.z);  // the floor spans the box

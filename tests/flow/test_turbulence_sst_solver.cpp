@@ -21,6 +21,7 @@
 #include "engine/flow/flow_solver.hpp"
 #include "engine/flow/freestream.hpp"
 #include "engine/flow/turbulence_sst_residual.hpp"
+#include "engine/mesh/cell_pieces.hpp"
 
 namespace mtsflow::flow {
 namespace {
@@ -29,6 +30,7 @@ using test::floor_distance;
 using test::make_box;
 using test::max_deviation;
 using test::perturbed;
+constexpr mesh::BoxPattern mixed = mesh::BoxPattern::mixed;
 
 /// Uniform vertex fields: the free stream, mu = 1.7e-5 Pa s, d = 0.3 m, F1 = 0.4, mu_t.
 struct Fields {
@@ -50,10 +52,13 @@ struct Outputs {
       : mass(edges), dk(edges), dw(edges), rk(n), rw(n), ok(n), ow(n), jk(n), jw(n) {}
 };
 
-TEST(SstResidual, UniformFieldOnAUniformStreamHasNoFluxAndTheEdgeLoopIsConservative) {
+// Both diffusion discretisations: edge-based (a dual without cell pieces) and element-based.
+class SstResidualBoth : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SstResidualBoth, UniformFieldOnAUniformStreamHasNoFluxAndTheEdgeLoopIsConservative) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.7, 8.0, -5.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield);
+  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield, 6, mixed, GetParam());
   const std::size_t n = box->dual.volume.size(), edges = box->dual.edges.size();
   const SstFreestream far{2.0, 300.0};
   const Fields f(n, inf);
@@ -62,12 +67,19 @@ TEST(SstResidual, UniformFieldOnAUniformStreamHasNoFluxAndTheEdgeLoopIsConservat
   const std::vector<double>&mu = f.mu, &d = f.d, &f1 = f.f1, &eddy = f.eddy;
   std::vector<double> k(n, far.k), omega(n, far.omega);
   std::vector<Vec3> grad_k(n), grad_omega(n);
+  const auto cells = static_cast<std::size_t>(box->mesh.cell_count());
+  std::vector<Vec3> cell_grad_k(GetParam() ? cells : 0), cell_grad_omega(cell_grad_k.size());
   Outputs o(n, edges);
   std::vector<double>&mass = o.mass, &dk = o.dk, &dw = o.dw, &rk = o.rk, &rw = o.rw, &ok = o.ok,
   &ow = o.ow, &jk = o.jk, &jw = o.jw;
   const SstResidualOutput out{mass, {rk, dk, ok, jk}, {rw, dw, ow, jw}};
   const auto input = [&](std::span<const State5> state) {
-    return SstResidualInput{state, grad, mu, k, omega, grad_k, grad_omega, d, f1, eddy, far};
+    if (GetParam()) {
+      mesh::cell_gradients(box->dual.cell_pieces, k, cell_grad_k);
+      mesh::cell_gradients(box->dual.cell_pieces, omega, cell_grad_omega);
+    }
+    return SstResidualInput{state, grad, mu,   k,   omega,       grad_k,         grad_omega,
+                            d,     f1,   eddy, far, cell_grad_k, cell_grad_omega};
   };
   const SstConstants c;
   add_sst_edge_fluxes(c, box->geometry, input(w), out);
@@ -109,13 +121,74 @@ TEST(SstResidual, UniformFieldOnAUniformStreamHasNoFluxAndTheEdgeLoopIsConservat
   for (double x : dw) EXPECT_GT(x, 0.0);
 }
 
+INSTANTIATE_TEST_SUITE_P(Diffusion, SstResidualBoth, ::testing::Values(false, true),
+                         [](const auto& param_info) {
+                           return std::string(param_info.param ? "element_based" : "edge_based");
+                         });
+
+// On quadrilaterals split into prisms 1000 times longer than high, the element-based diffusion
+// of k = 1e6 y^2 (at rest, mu_t = 0) is its exact Laplacian, R_i = -mu 2e6 V_i at every interior
+// vertex; the edge-based flux with its limited correction keeps two thirds of it, what the
+// diagonal and streamwise faces' wall-normal areas carry being lost (the cause of SST's 20 %
+// excess friction on the TMR plate, docs/validation/tmr-flat-plate.md).
+TEST(SstResidual, ElementBasedDiffusionIsTheLaplacianOnStretchedSplitQuadrilaterals) {
+  const auto run = [](bool pieces) {
+    mesh::BoxSpec s;
+    s.max_m = {5.0, 0.005, 0.6};
+    s.cells = {5, 5, 2};
+    s.pattern = mesh::BoxPattern::prism;
+    mesh::Mesh m = mesh::make_box_mesh(s);
+    mesh::prepare_boundary(m, "stretched prisms");
+    const mesh::MedianDual dual = mesh::build_median_dual(m, pieces);
+    const FlowGeometry g = make_flow_geometry(
+        m.points(), dual, [](const std::string&) { return BoundaryKind::symmetry; });
+    const std::size_t n = dual.volume.size(), edges = dual.edges.size();
+    const Prim rest{1.2, Vec3{}, 1e5};
+    Fields f(n, rest);
+    std::fill(f.eddy.begin(), f.eddy.end(), 0.0);
+    std::fill(f.f1.begin(), f.f1.end(), 1.0);
+    std::vector<double> k, omega(n, 50.0);
+    for (const Vec3& x : m.points()) k.push_back(1e6 * x.y * x.y);
+    std::vector<Vec3> grad_k(n), grad_omega(n);
+    GradientOperator op(g.graph, dual, m.points(), GradientKind::least_squares);
+    op.compute(std::span<const double>(k), std::span<Vec3>(grad_k));
+    std::vector<Vec3> cell_grad_k(pieces ? static_cast<std::size_t>(m.cell_count()) : 0),
+        cell_grad_omega(cell_grad_k.size());
+    if (pieces) {
+      mesh::cell_gradients(dual.cell_pieces, k, cell_grad_k);
+      mesh::cell_gradients(dual.cell_pieces, omega, cell_grad_omega);
+    }
+    Outputs o(n, edges);
+    const SstResidualOutput out{o.mass, {o.rk, o.dk, o.ok, o.jk}, {o.rw, o.dw, o.ow, o.jw}};
+    const SstFreestream far{1.0, 50.0};
+    add_sst_edge_fluxes(SstConstants{}, g,
+                        {f.w, f.grad, f.mu, k, omega, grad_k, grad_omega, f.d, f.f1, f.eddy, far,
+                         cell_grad_k, cell_grad_omega},
+                        out);
+    // the interior vertices' R_i / (-mu 2e6 V_i)
+    std::vector<std::uint8_t> boundary(n, 0);
+    for (const mesh::BoundaryMetrics& b : dual.boundary)
+      for (mesh::Index v : b.vertices) boundary[static_cast<std::size_t>(v)] = 1;
+    std::vector<double> ratio;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!boundary[v]) ratio.push_back(o.rk[v] / (-f.mu[v] * 2e6 * dual.volume[v]));
+    return ratio;
+  };
+  const std::vector<double> element = run(true), edge = run(false);
+  ASSERT_FALSE(element.empty());
+  for (double r : element) EXPECT_NEAR(r, 1.0, 1e-9);
+  for (double r : edge) EXPECT_NEAR(r, 2.0 / 3.0, 0.01);
+  std::cout << "Laplacian of y^2 at aspect ratio 1000: element-based " << element.front()
+            << ", edge-based " << edge.front() << " of the exact value\n";
+}
+
 /// The largest relative error of k and omega against the free-stream decay on the box with n
 /// cells across, after the steady iterations.
 std::pair<double, double> decay_error(int cells) {
   const Gas gas;
   const double temperature = 250.0;
   const Prim inf = freestream_state(gas, {0.3, 0.0, 0.0, 5e4, temperature});
-  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield, cells);
+  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield, cells, mixed, true);
   SolverOptions o;
   o.model = FlowModel::sst;
   o.cfl = 1e3;
@@ -172,7 +245,7 @@ TEST(SstSolver, FreeStreamDecayFollowsTheExactSolutionAtFirstOrder) {
 double dual_time_decay_error(TimeScheme scheme, int steps) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.1, 0.0, 0.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield, 6);
+  const auto box = make_box(BoundaryKind::farfield, BoundaryKind::farfield, 6, mixed, true);
   SolverOptions o;
   o.model = FlowModel::sst;
   o.cfl = 1e3;
@@ -235,7 +308,7 @@ SolverOptions wall_options() {
 TEST(SstSolver, NoSlipBoxKeepsKAndOmegaPositiveWithTheWallValues) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.5, 2.0, 0.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 6);
+  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 6, mixed, true);
   const std::size_t n = box->dual.volume.size();
   const SolverOptions o = wall_options();
   FlowSolver solver(gas, box->geometry, inf, o);
@@ -285,7 +358,7 @@ TEST(SstSolver, NoSlipBoxKeepsKAndOmegaPositiveWithTheWallValues) {
 TEST(SstSolver, BitsDoNotDependOnTheThreadCount) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.5, 2.0, 0.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 8);
+  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 8, mixed, true);
   for (ImplicitScheme implicit : all_implicit_schemes) {
     std::vector<State5> w[2];
     std::vector<double> k[2], omega[2];
@@ -314,7 +387,7 @@ TEST(SstSolver, BitsDoNotDependOnTheThreadCount) {
 std::string construction_error(const SolverOptions& o, double mach) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {mach, 0.0, 0.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 2);
+  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 2, mixed, true);
   try {
     FlowSolver solver(gas, box->geometry, inf, o);
   } catch (const InputError& e) {
@@ -340,7 +413,7 @@ TEST(SstSolver, BadFreeStreamTurbulenceIsAnInputErrorNamingTheKey) {
   // The free stream: k = 1.5 (I U)^2, mu_t / mu = rho k / (omega mu) = the ratio.
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.5, 0.0, 0.0, 5e4, 250.0});
-  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 2);
+  const auto box = make_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 2, mixed, true);
   o = wall_options();
   FlowSolver solver(gas, box->geometry, inf, o);
   const SstFreestream far = solver.sst()->farfield();
