@@ -5,8 +5,8 @@
 # tmr-flat-plate.md.
 #
 #   bash scripts/validate-flow.sh [steady] [steady-fine] [fluxes] [pitching-order] [pitching-lusgs]
-#                                 [plate] [tmr-plate]
-#   (default: all seven)
+#                                 [plate] [tmr-plate] [tmr-plate-sst]
+#   (default: all eight)
 #
 # steady          the steady wing (cases/agard445-wing-steady) on the coarse and medium grids
 # steady-fine     the same on the fine grid (76 619 vertices): the time to 8 orders
@@ -22,6 +22,8 @@
 # tmr-plate       the NASA TMR turbulent flat plate with SA (cases/tmr-flat-plate, 40 000 SGS
 #                 iterations, 24-34 minutes): Cf at x = 0.97 and CD against CFL3D and FUN3D,
 #                 Cf(x) against correlations, u+(y+) (tools/plate_turbulent.py)
+# tmr-plate-sst   the same plate with SST-2003 (cases/tmr-flat-plate/case-sst.toml, 25 000
+#                 iterations, 13-20 minutes), against the TMR's SST results
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/build/validation/flow
@@ -29,7 +31,7 @@ mtsflow=${MTSFLOW:-$root/build/release/app/mtsflow}
 python=/usr/bin/python3
 tasks=("$@")
 [ ${#tasks[@]} -eq 0 ] &&
-  tasks=(steady steady-fine fluxes pitching-order pitching-lusgs plate tmr-plate)
+  tasks=(steady steady-fine fluxes pitching-order pitching-lusgs plate tmr-plate tmr-plate-sst)
 if [ -z "${MTSFLOW:-}" ]; then
   cmake --preset release > /dev/null
   cmake --build --preset release -j "$(nproc)" --target mtsflow > /dev/null
@@ -127,9 +129,15 @@ PY
       $python "$root/tools/plate_turbulent.py" "$out/tmr-plate" --reynolds-per-m 5e6 \
         --temperature 300 --table --plot "$out/tmr-plate.png"
       ;;
+    tmr-plate-sst)
+      sed -e "" "$root/cases/tmr-flat-plate/case-sst.toml" > "$out/tmr-plate-sst.toml"
+      run tmr-plate-sst
+      $python "$root/tools/plate_turbulent.py" "$out/tmr-plate-sst" --model sst \
+        --reynolds-per-m 5e6 --temperature 300 --table --plot "$out/tmr-plate-sst.png"
+      ;;
     *)
       echo "unknown task '$task' (expected steady, steady-fine, fluxes, pitching-order," \
-        "pitching-lusgs, plate or tmr-plate)" >&2
+        "pitching-lusgs, plate, tmr-plate or tmr-plate-sst)" >&2
       exit 1
       ;;
   esac

@@ -7,7 +7,8 @@ Usage: tools/plate_turbulent.py OUTPUT_FOLDER [--reynolds-per-m 5e6] [--temperat
 Reads OUTPUT_FOLDER/surface_plate.vtp (skin_friction), solution.vtu (density, velocity,
 pressure) and history.csv (cd per iteration) as written by `mtsflow run` on
 cases/tmr-flat-plate, and compares
-  Cf at x = 0.97 and the plate's CD with CFL3D's and FUN3D's SA results on the TMR grids,
+  Cf at x = 0.97 and the plate's CD with CFL3D's and FUN3D's SA results on the TMR grids
+  (--model sst: their SST results on the finest grid),
   Cf(x) with CFL3D's on the 545 x 385 grid and with two turbulent correlations,
   u+(y+) at x = 0.97 with the law of the wall,
 and reports the first cell's y+ along the plate. --table prints Markdown tables.
@@ -36,6 +37,9 @@ CFL3D_CD = [0.285985288e-2, 0.286130951e-2, 0.286620917e-2, 0.288437885e-2, 0.29
 CFL3D_CF = [0.270562153e-2, 0.270673749e-2, 0.271115173e-2, 0.272834697e-2, 0.279568508e-2]
 FUN3D_CD = [0.2852469e-2, 0.2847933e-2, 0.2840045e-2, 0.2822641e-2, 0.2773859e-2]
 FUN3D_CF = [0.270540473e-2, 0.270448475e-2, 0.270215403e-2, 0.269497594e-2, 0.266737774e-2]
+# TMR SST (SST-Vm, "nearly identical" to SST-2003 on this plate), 545x385: Cf(x = 0.97008), CD
+# (the same SU2 copy, rans/flatplate/plot_data/{cfl3d,fun3d}_gridconv_sst.csv, finest grid).
+SST_545 = {'fun3d_cf': 0.002691, 'cfl3d_cf': 0.002691, 'fun3d_cd': 0.002844, 'cfl3d_cd': 0.002853}
 # CFL3D, SA, 545x385: Cf(x) on the plate (a subset of the TMR file's points).
 CFL3D_CF_X = [
     (0.01009092, 0.00493006), (0.02039667, 0.00462598), (0.03093848, 0.00443185),
@@ -84,7 +88,11 @@ def main():
                     default=[0.1, 0.25, 0.5, 0.75, 0.97, 1.25, 1.5, 1.75])
     ap.add_argument('--plot')
     ap.add_argument('--table', action='store_true')
+    ap.add_argument('--model', choices=['sa', 'sst'], default='sa',
+                    help='the references for Cf(0.97) and CD (Cf(x) stays CFL3D SA)')
     a = ap.parse_args()
+    ref = SST_545 if a.model == 'sst' else {'fun3d_cf': FUN3D_CF[0], 'cfl3d_cf': CFL3D_CF[0],
+                                            'fun3d_cd': FUN3D_CD[0], 'cfl3d_cd': CFL3D_CD[0]}
 
     s = read_vtk_xml(a.folder + '/surface_plate.vtp')
     v = read_vtk_xml(a.folder + '/solution.vtu')
@@ -138,9 +146,9 @@ def main():
         print('\n| quantity | mtsflow | FUN3D 545x385 | CFL3D 545x385 | vs FUN3D | vs CFL3D |')
         print('|---|---:|---:|---:|---:|---:|')
         print('| Cf at x = 0.97 | %.6f | %.6f | %.6f | %+.1f %% | %+.1f %% |' % (
-            cf97, FUN3D_CF[0], CFL3D_CF[0], pct(cf97, FUN3D_CF[0]), pct(cf97, CFL3D_CF[0])))
+            cf97, ref['fun3d_cf'], ref['cfl3d_cf'], pct(cf97, ref['fun3d_cf']), pct(cf97, ref['cfl3d_cf'])))
         print('| CD (plate, L = 2) | %.6f | %.6f | %.6f | %+.1f %% | %+.1f %% |' % (
-            cd, FUN3D_CD[0], CFL3D_CD[0], pct(cd, FUN3D_CD[0]), pct(cd, CFL3D_CD[0])))
+            cd, ref['fun3d_cd'], ref['cfl3d_cd'], pct(cd, ref['fun3d_cd']), pct(cd, ref['cfl3d_cd'])))
         print('\n| x (m) | Re_x | y+ (first cell) | Cp | Cf | CFL3D 545x385 | White | '
               '0.027 Re_x^-1/7 |')
         print('|---:|---:|---:|---:|---:|---:|---:|---:|')
@@ -154,9 +162,9 @@ def main():
                       power_seventh(rx), pct(c, power_seventh(rx))))
     else:
         print('Cf(0.97) = %.6f (FUN3D %.6f: %+.1f %%, CFL3D %.6f: %+.1f %%)' % (
-            cf97, FUN3D_CF[0], pct(cf97, FUN3D_CF[0]), CFL3D_CF[0], pct(cf97, CFL3D_CF[0])))
+            cf97, ref['fun3d_cf'], pct(cf97, ref['fun3d_cf']), ref['cfl3d_cf'], pct(cf97, ref['cfl3d_cf'])))
         print('CD       = %.6f (FUN3D %.6f: %+.1f %%, CFL3D %.6f: %+.1f %%)' % (
-            cd, FUN3D_CD[0], pct(cd, FUN3D_CD[0]), CFL3D_CD[0], pct(cd, CFL3D_CD[0])))
+            cd, ref['fun3d_cd'], pct(cd, ref['fun3d_cd']), ref['cfl3d_cd'], pct(cd, ref['cfl3d_cd'])))
         for t in a.stations:
             print('x = %.2f m  Cf = %.5f  y+ = %.2f  Cp = %+.4f  CFL3D %.5f  White %.5f' % (
                 t, interp(xs, cfs, t), interp(xs, yplus, t), interp(xs, cps, t),
@@ -210,8 +218,8 @@ def main():
         ax[1].legend(fontsize=8); ax[1].grid(alpha=0.3)
 
         ax[2].semilogy(it, cd_hist, '-', label='mtsflow CD')
-        ax[2].axhline(FUN3D_CD[0], color='k', ls='-', lw=0.8, label='FUN3D 545x385')
-        ax[2].axhline(CFL3D_CD[0], color='k', ls='--', lw=0.8, label='CFL3D 545x385')
+        ax[2].axhline(ref['fun3d_cd'], color='k', ls='-', lw=0.8, label='FUN3D 545x385')
+        ax[2].axhline(ref['cfl3d_cd'], color='k', ls='--', lw=0.8, label='CFL3D 545x385')
         ax[2].set_xlabel('iteration'); ax[2].set_ylabel('CD')
         ax[2].set_ylim(0.002, 0.02)
         ax[2].legend(fontsize=8); ax[2].grid(alpha=0.3, which='both')

@@ -36,10 +36,11 @@ struct SstConstants {
   double production_limit = 10.0;  ///< P~ <= production_limit beta* rho k w (SST-1994: 20)
   /// Floor of CD_kw in arg1, kg/(m^3 s^2) (Menter et al. 2003: 1e-10, SST-1994: 1e-20).
   double cross_diffusion_floor = 1e-10;
-  /// Discretisation, not model: the non-orthogonal correction of the k and omega diffusion
-  /// fluxes is limited to this multiple of their edge-normal part (OpenFOAM's "limited
-  /// corrected psi" with limit = psi / (1 - psi); 0: two-point fluxes only; 1e300: the full
-  /// edge-corrected gradient).
+  /// Discretisation, not model, and only where the dual has no cell pieces (the edge-based
+  /// fallback of turbulence_sst_residual.hpp): the non-orthogonal correction of the k and omega
+  /// diffusion fluxes is limited to this multiple of their edge-normal part (OpenFOAM's
+  /// "limited corrected psi" with limit = psi / (1 - psi); 0: two-point fluxes only; 1e300: the
+  /// full edge-corrected gradient).
   double diffusion_correction_limit = 0.5;
 };
 

@@ -53,6 +53,27 @@ TEST(CaseFileExamples, AgardRomParses) {
   EXPECT_EQ(c.rom->rom_file, "rom/rom.h5");
 }
 
+// The TMR verification cases: the SA and SST flat plates share their grid and conditions, the
+// SST one adds the TMR's free-stream turbulence; the airfoil cases parse.
+TEST(CaseFileExamples, TmrCasesParse) {
+  const Case sa = load_case(source_dir + "/cases/tmr-flat-plate/case.toml");
+  const Case sst = load_case(source_dir + "/cases/tmr-flat-plate/case-sst.toml");
+  ASSERT_TRUE(sa.flow.has_value());
+  ASSERT_TRUE(sst.flow.has_value());
+  EXPECT_EQ(sa.flow->model, "sa");
+  EXPECT_EQ(sst.flow->model, "sst");
+  EXPECT_DOUBLE_EQ(sst.flow->turbulence_intensity, 3.873e-4);
+  EXPECT_DOUBLE_EQ(sst.flow->eddy_viscosity_ratio, 0.009);
+  EXPECT_EQ(sst.flow->mach, sa.flow->mach);
+  EXPECT_EQ(sst.flow->reynolds_number, sa.flow->reynolds_number);
+  ASSERT_EQ(sst.grids.size(), 1u);
+  EXPECT_EQ(sst.grids[0].mesh.flat_plate.cells_y, sa.grids[0].mesh.flat_plate.cells_y);
+  EXPECT_EQ(sst.grids[0].mesh.flat_plate.first_cell_height_m,
+            sa.grids[0].mesh.flat_plate.first_cell_height_m);
+  for (const char* name : {"case.toml", "case-alpha0.toml"})
+    EXPECT_NO_THROW(load_case(source_dir + "/cases/tmr-naca0012/" + name)) << name;
+}
+
 TEST(CaseSchemaMarkdown, DocsMatchTheSchema) {
   const std::string path = source_dir + "/docs/case-format.md";
   std::ifstream in(path, std::ios::binary);
