@@ -70,8 +70,11 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_EQ(sst.grids[0].mesh.flat_plate.cells_y, sa.grids[0].mesh.flat_plate.cells_y);
   EXPECT_EQ(sst.grids[0].mesh.flat_plate.first_cell_height_m,
             sa.grids[0].mesh.flat_plate.first_cell_height_m);
-  for (const char* name : {"case.toml", "case-alpha0.toml"})
+  for (const char* name : {"case.toml", "case-alpha0.toml", "case-hex.toml"})
     EXPECT_NO_THROW(load_case(source_dir + "/cases/tmr-naca0012/" + name)) << name;
+  const Case hex = load_case(source_dir + "/cases/tmr-naca0012/case-hex.toml");
+  EXPECT_TRUE(hex.grids[0].mesh.airfoil.hexahedra);
+  EXPECT_EQ(hex.flow->cfl, 20.0);
 }
 
 TEST(CaseSchemaMarkdown, DocsMatchTheSchema) {
