@@ -5,7 +5,6 @@
 #include <array>
 #include <cstddef>
 
-#include "engine/mesh/cell_dual.hpp"
 #include "engine/mesh/element.hpp"
 
 namespace mtsflow::mesh {
@@ -34,7 +33,9 @@ void gradient_weights(CellType type, std::span<const Vec3> x, std::span<Vec3> w)
 
 }  // namespace
 
-EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges) {
+EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges,
+                                      std::span<const std::int64_t> slot_first,
+                                      std::span<const Vec3> slot_area) {
   EdgeCellPieces p;
   const Index ncell = mesh.cell_count();
   const auto offsets = mesh.cell_offsets();
@@ -42,31 +43,26 @@ EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges) {
   p.cell_vertex.assign(mesh.cell_nodes().begin(), mesh.cell_nodes().end());
   p.weight.resize(p.cell_vertex.size());
 
-  // Per (cell, local edge): the global edge, its oriented piece; and the cells' weights.
-  std::vector<std::int64_t> slot_first(static_cast<std::size_t>(ncell) + 1, 0);
-  for (Index c = 0; c < ncell; ++c)
-    slot_first[static_cast<std::size_t>(c) + 1] =
-        slot_first[static_cast<std::size_t>(c)] +
-        static_cast<std::int64_t>(topology(mesh.cell_type(c)).edges.size());
-  std::vector<Index> slot_edge(static_cast<std::size_t>(slot_first.back()));
-  std::vector<Vec3> slot_area(slot_edge.size());
+  // Per (cell, local edge): the global edge and the piece oriented along it; per cell, the
+  // gradient weights.
+  std::vector<Index> slot_edge(slot_area.size());
+  std::vector<Vec3> oriented(slot_area.size());
   tbb::parallel_for(tbb::blocked_range<Index>(0, ncell, 1024), [&](const auto& r) {
     std::array<Vec3, max_cell_vertices> x;
     for (Index c = r.begin(); c != r.end(); ++c) {
       const auto nodes = mesh.cell(c);
       const CellType type = mesh.cell_type(c);
-      for (std::size_t k = 0; k < nodes.size(); ++k) x[k] = mesh.point(nodes[k]);
-      const std::span<const Vec3> xs(x.data(), nodes.size());
-      const CellDual d = compute_cell_dual(type, xs);
       const auto& local = topology(type).edges;
       const auto s0 = static_cast<std::size_t>(slot_first[static_cast<std::size_t>(c)]);
       for (std::size_t e = 0; e < local.size(); ++e) {
         const Index a = nodes[local[e].a], b = nodes[local[e].b];
         slot_edge[s0 + e] = edges.find(a < b ? a : b, a < b ? b : a);
-        slot_area[s0 + e] = a < b ? d.edge_area[e] : -d.edge_area[e];
+        oriented[s0 + e] = a < b ? slot_area[s0 + e] : -slot_area[s0 + e];
       }
+      for (std::size_t k = 0; k < nodes.size(); ++k) x[k] = mesh.point(nodes[k]);
       const auto w0 = static_cast<std::size_t>(offsets[static_cast<std::size_t>(c)]);
-      gradient_weights(type, xs, std::span<Vec3>(p.weight.data() + w0, nodes.size()));
+      gradient_weights(type, std::span<const Vec3>(x.data(), nodes.size()),
+                       std::span<Vec3>(p.weight.data() + w0, nodes.size()));
     }
   });
 
@@ -83,7 +79,7 @@ EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges) {
       const auto at = static_cast<std::size_t>(
           next[static_cast<std::size_t>(slot_edge[static_cast<std::size_t>(s)])]++);
       p.cell[at] = c;
-      p.area[at] = slot_area[static_cast<std::size_t>(s)];
+      p.area[at] = oriented[static_cast<std::size_t>(s)];
     }
   }
   return p;

@@ -35,8 +35,13 @@ struct EdgeCellPieces {
   Index cell_count() const { return static_cast<Index>(cell_first.size()) - 1; }
 };
 
-/// Needs outward-oriented cells (every cell of a prepared mesh); `edges` is the dual's edge list.
-EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges);
+/// From build_median_dual's per-cell pieces: slot_area[slot_first[c] + e] is the dual-face piece
+/// of cell c's local edge e (topology order, oriented local a -> b), `edges` the dual's edge list.
+/// Needs outward-oriented cells (every cell of a prepared mesh). Called by
+/// build_median_dual(mesh, true), which computes each cell's dual once for both.
+EdgeCellPieces build_edge_cell_pieces(const Mesh& mesh, const EdgeList& edges,
+                                      std::span<const std::int64_t> slot_first,
+                                      std::span<const Vec3> slot_area);
 
 /// grad[c] = grad_c phi for every cell (parallel over cells; bitwise independent of the thread
 /// count). grad.size() == pieces.cell_count().

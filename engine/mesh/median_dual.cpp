@@ -114,7 +114,8 @@ MedianDual build_median_dual(const Mesh& mesh, bool with_cell_pieces) {
   dual.boundary.resize(mesh.marker_count());
   tbb::parallel_for(Index{0}, mesh.marker_count(),
                     [&](Index m) { dual.boundary[m] = marker_metrics(mesh, m); });
-  if (with_cell_pieces) dual.cell_pieces = build_edge_cell_pieces(mesh, dual.edges);
+  if (with_cell_pieces)
+    dual.cell_pieces = build_edge_cell_pieces(mesh, dual.edges, edge_slot_first, slot_area);
   return dual;
 }
 

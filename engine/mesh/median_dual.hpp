@@ -35,7 +35,8 @@ struct MedianDual {
 };
 
 /// Requires outward-oriented boundary faces (prepare_boundary) for the boundary area vectors.
-/// with_cell_pieces: also the edge faces' cell pieces (build_edge_cell_pieces).
+/// with_cell_pieces: also the edge faces' cell pieces (build_edge_cell_pieces, from the same
+/// per-cell duals).
 MedianDual build_median_dual(const Mesh& mesh, bool with_cell_pieces = false);
 
 /// Sum over vertices of |closure residual| / (sum of |area| at the vertex), maximum over

@@ -84,7 +84,7 @@ TEST(CellPieces, CellGradientIsExactForLinearFields) {
         Case{BoxPattern::mixed, 0.0, "mixed"}, Case{BoxPattern::tet, 0.2, "tet_perturbed"}}) {
     SCOPED_TRACE(c.name);
     const Mesh m = make(c);
-    const EdgeCellPieces p = build_edge_cell_pieces(m, build_median_dual(m).edges);
+    const EdgeCellPieces p = build_median_dual(m, true).cell_pieces;
     const Vec3 a{2.0, -3.0, 0.5};
     std::vector<double> phi;
     for (const Vec3& x : m.points()) phi.push_back(1.0 + dot(a, x));
