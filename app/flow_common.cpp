@@ -52,6 +52,7 @@ flow::SolverOptions solver_options(const io::FlowSpec& f) {
                    : f.limiter == "barth_jespersen" ? flow::LimiterKind::barth_jespersen
                                                     : flow::LimiterKind::venkatakrishnan;
   o.limiter.venkat_k = f.venkat_k;
+  o.limiter.venkat_range_fraction = f.venkat_range_fraction;
   o.cfl = f.cfl_start;
   o.omega = f.lusgs_omega;
   o.implicit = flow::parse_implicit_scheme(f.implicit, "flow.implicit");
@@ -117,6 +118,17 @@ void set_wall_distance(const io::Case& c, const PreparedGrid& g, const flow::Flo
   spdlog::info("wall distance of '{}': {} vertices in {:.3f} s", g.grid.name,
                geometry.vertex_count(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+void log_implicit_lines(const flow::FlowSolver& solver) {
+  const mesh::ImplicitLines& lines = solver.implicit_lines();
+  if (lines.first.empty()) return;
+  const mesh::Index n = static_cast<mesh::Index>(lines.vertices.size());
+  const mesh::Index on = lines.line_vertex_count();
+  spdlog::info("line SGS: {} lines hold {} of {} vertices ({:.1f} %, {:.1f} per line), {} colours",
+               lines.line_count, on, n, 100.0 * on / std::max<mesh::Index>(n, 1),
+               lines.line_count > 0 ? static_cast<double>(on) / lines.line_count : 0.0,
+               lines.colour_count());
 }
 
 void add_turbulence_fields(FlowFields& f, const flow::FlowSolver& solver) {

@@ -25,6 +25,9 @@ struct FlowFields {
   /// Turbulent models: mu_t / mu and the wall distance per vertex; SA: nu~; SST: k and omega.
   std::vector<double> nu_tilde, eddy_viscosity_ratio, wall_distance;
   std::vector<double> turbulent_kinetic_energy, specific_dissipation;
+  /// Second order: the limiter factors phi of density, the three velocity components and
+  /// pressure (5 per vertex, 1 = unlimited).
+  std::vector<double> limiter;
   std::vector<io::Field> point_fields() const {
     std::vector<io::Field> f{{"density", 1, density},
                              {"velocity", 3, velocity},
@@ -40,12 +43,15 @@ struct FlowFields {
     if (!eddy_viscosity_ratio.empty())
       f.push_back({"eddy_viscosity_ratio", 1, eddy_viscosity_ratio});
     if (!wall_distance.empty()) f.push_back({"wall_distance", 1, wall_distance});
+    if (!limiter.empty()) f.push_back({"limiter", 5, limiter});
     return f;
   }
 };
 FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
                        double q_inf);
 
+/// Line SGS: logs the count of lines, the vertices on them and the colours; nothing otherwise.
+void log_implicit_lines(const flow::FlowSolver& solver);
 /// The viscosity law and Prandtl number of [flow].
 flow::Transport transport(const io::FlowSpec& f);
 /// The free stream of [flow]: from pressure_pa, or from reynolds_number when given.

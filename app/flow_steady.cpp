@@ -44,6 +44,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
       geometry.edge_colours.colour_count(), geometry.vertex_colours.colour_count(), spec.mach,
       spec.angle_of_attack_deg, inf.p, spec.model, spec.flux,
       spec.second_order ? "second" : "first", spec.implicit);
+  log_implicit_lines(solver);
 
   const auto loads = [&] { return wall_coefficients(spec, g, geometry, solver, inf); };
 
@@ -97,6 +98,8 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   FlowFields f = flow_fields(gas, solver.primitive(), inf.p, q_inf);
   add_skin_friction(f, solver, q_inf);
   add_turbulence_fields(f, solver);
+  for (const flow::State5& phi : solver.limiter_factors())
+    f.limiter.insert(f.limiter.end(), phi.begin(), phi.end());
   for (std::size_t v = 0; v < f.density.size(); ++v)
     f.residual.push_back(solver.residual()[v][0] / g.dual.volume[v]);
   io::write_vtu(out / "solution.vtu", g.grid.mesh, f.point_fields());

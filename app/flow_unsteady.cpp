@@ -42,6 +42,7 @@ int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   options.physical_step_s = c.step_s;
   options.cfl = spec.cfl;
   flow::FlowSolver solver(gas, geometry, inf, options);
+  log_implicit_lines(solver);
   set_wall_distance(c, g, geometry, solver);
   graph::PseudoTimeGraph iteration({{g.grid.name, &solver}});
   const bool moving = motion::moves(g.grid);

@@ -10,6 +10,7 @@ add_library(mtsflow_engine
   mesh/edges.cpp
   mesh/median_dual.cpp
   mesh/cell_pieces.cpp
+  mesh/implicit_lines.cpp
   mesh/mesh.cpp
   mesh/prism_layer.cpp
   mesh/prism_layer_checks.cpp

@@ -5,6 +5,6 @@
 # Spalart-Allmaras and SST-2003 residuals and implicit sweeps.
 add_library(mtsflow_flow boundary_state.cpp flux_scheme.cpp gradient.cpp limiter_field.cpp)
 target_sources(mtsflow_flow PRIVATE flow_geometry.cpp flow_solver.cpp forces.cpp lusgs.cpp residual.cpp
-               sgs.cpp transport.cpp turbulence_sa_residual.cpp
+               line_sgs.cpp sgs.cpp transport.cpp turbulence_sa_residual.cpp
                turbulence_sst_equations.cpp turbulence_sst_residual.cpp viscous_residual.cpp)
 target_link_libraries(mtsflow_flow PUBLIC mtsflow_engine PRIVATE fmt::fmt mtsflow_options)

@@ -44,6 +44,8 @@ std::string_view implicit_scheme_name(ImplicitScheme scheme) {
       return "lusgs";
     case ImplicitScheme::sgs:
       return "sgs";
+    case ImplicitScheme::line_sgs:
+      return "line_sgs";
   }
   return "unknown";
 }
@@ -95,6 +97,7 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
     sgs_factors_.resize(n);
     sgs_terms_.resize(n);
   }
+  if (implicit_ == ImplicitScheme::line_sgs) sgs_terms_.resize(n);
   spectral_sum_.resize(n);
   diagonal_.resize(n);
   edge_spectral_.resize(static_cast<std::size_t>(geometry.dual->edges.size()));
@@ -158,6 +161,9 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
   }
   std::sort(no_slip_.begin(), no_slip_.end());
   no_slip_.erase(std::unique(no_slip_.begin(), no_slip_.end()), no_slip_.end());
+  if (implicit_ == ImplicitScheme::line_sgs)
+    lines_ = mesh::build_implicit_lines(geometry.graph, *geometry.dual, geometry.points, no_slip_,
+                                        options.line_ratio);
   find_symmetry_vertices();
   if (options.time != TimeScheme::steady && !(options.physical_step_s > 0.0))
     throw InputError(
@@ -469,6 +475,16 @@ void FlowSolver::time_step() {
       sgs_vertex_terms(gas_, w_, sgs_terms_);
       break;
     }
+    case ImplicitScheme::line_sgs: {
+      const double factor = 1.0 / options_.cfl;
+      for_vertices(diagonal_.size(), [&](std::size_t v) {
+        diagonal_[v] = factor * spectral_sum_[v] + c0 * volume[v];
+      });
+      line_sgs_factor(gas_, *geometry_, lines_, {w_, diagonal_, options_.omega, viscous_sum_},
+                      edge_viscous_, line_factors_);
+      sgs_vertex_terms(gas_, w_, sgs_terms_);
+      break;
+    }
   }
 }
 
@@ -481,6 +497,8 @@ void FlowSolver::sweep_forward() {
     case ImplicitScheme::sgs:
       sgs_forward(gas_, *geometry_,
                   {w_, r_, sgs_factors_, sgs_terms_, options_.omega, edge_viscous_}, du_, true);
+      break;
+    case ImplicitScheme::line_sgs:  // every sweep in sweep_backward
       break;
   }
 }
@@ -501,6 +519,10 @@ void FlowSolver::sweep_backward() {
       }
       break;
     }
+    case ImplicitScheme::line_sgs:
+      line_sgs_solve(gas_, *geometry_, lines_, {w_, r_, sgs_terms_, options_.omega, edge_viscous_},
+                     line_factors_, du_, options_.sgs_sweeps);
+      break;
   }
 }
 

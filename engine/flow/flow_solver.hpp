@@ -9,8 +9,9 @@
 // (rho nu~, or rho k and rho omega) are marched in the same pseudo time after the mean flow's
 // update, with the updated mean flow (docs/theory/turbulence.md sections 5 and 6,
 // turbulence_sa_residual.hpp, turbulence_sst_equations.hpp).
-// The implicit scheme of the sweeps is chosen once at set-up: matrix-free LU-SGS (lusgs.hpp) or
-// symmetric Gauss-Seidel with flux Jacobians (sgs.hpp).
+// The implicit scheme of the sweeps is chosen once at set-up: matrix-free LU-SGS (lusgs.hpp),
+// symmetric Gauss-Seidel with flux Jacobians (sgs.hpp), or its line-implicit form along the
+// lines of strong coupling from the no-slip walls (line_sgs.hpp).
 // Steady mode: local time step dt_i = CFL V_i / sum_j lambda_ij, so V_i / dt_i =
 // sum_j lambda_ij / CFL; the LU-SGS diagonal is D_i = (1 / CFL + omega / 2) sum_j lambda_ij, the
 // SGS blocks are D_i = (sum_j lambda_ij / CFL) I + sum_j A+_i(S_ij) + (1/2) sum_b rho_b,i I.
@@ -22,6 +23,7 @@
 #include "engine/flow/flow_geometry.hpp"
 #include "engine/flow/gas.hpp"
 #include "engine/flow/limiter_field.hpp"
+#include "engine/flow/line_sgs.hpp"
 #include "engine/flow/residual.hpp"
 #include "engine/flow/sgs.hpp"
 #include "engine/flow/transport.hpp"
@@ -33,13 +35,13 @@
 
 namespace mtsflow::flow {
 
-/// The implicit pseudo-time solver: matrix-free LU-SGS or SGS with flux Jacobians.
-enum class ImplicitScheme { lusgs, sgs };
+/// The implicit pseudo-time solver: matrix-free LU-SGS, SGS with flux Jacobians, or line SGS.
+enum class ImplicitScheme { lusgs, sgs, line_sgs };
 
-inline constexpr std::array<ImplicitScheme, 2> all_implicit_schemes = {ImplicitScheme::lusgs,
-                                                                       ImplicitScheme::sgs};
+inline constexpr std::array<ImplicitScheme, 3> all_implicit_schemes = {
+    ImplicitScheme::lusgs, ImplicitScheme::sgs, ImplicitScheme::line_sgs};
 
-/// The case-file name: "lusgs", "sgs".
+/// The case-file name: "lusgs", "sgs", "line_sgs".
 std::string_view implicit_scheme_name(ImplicitScheme scheme);
 /// The scheme of a case-file name; InputError naming `key`, the value and the accepted names.
 ImplicitScheme parse_implicit_scheme(std::string_view name, std::string_view key = "flow.implicit");
@@ -82,6 +84,8 @@ struct SolverOptions {
   double omega = 1.5;  ///< spectral-radius factor of LU-SGS and of the SGS split Jacobians (>= 1)
   ImplicitScheme implicit = ImplicitScheme::lusgs;
   int sgs_sweeps = 1;  ///< symmetric Gauss-Seidel sweeps per pseudo-time step (SGS, >= 1)
+  /// Line SGS: the anisotropy w_cn / (mean of the other weights) a line needs to grow (> 1).
+  double line_ratio = 4.0;
   /// Turbulence models: scalar symmetric Gauss-Seidel sweeps of rho nu~ per step (>= 1).
   int turbulence_sweeps = 1;
   SaConstants sa;  ///< Spalart-Allmaras constants (sa, sa_neg)
@@ -198,6 +202,8 @@ class FlowSolver {
   std::span<const State5> residual() const { return r_; }
   /// The limiter factors phi per vertex and variable (second order; empty otherwise).
   std::span<const State5> limiter_factors() const { return phi_; }
+  /// Line SGS: the implicit lines (empty otherwise).
+  const mesh::ImplicitLines& implicit_lines() const { return lines_; }
   const FlowGeometry& geometry() const { return *geometry_; }
   const Gas& gas() const { return gas_; }
   const Prim& freestream() const { return freestream_; }
@@ -248,6 +254,8 @@ class FlowSolver {
   std::vector<double> spectral_sum_, edge_spectral_, diagonal_;
   std::vector<LuFactors5> sgs_factors_;    ///< SGS only: LU factors of D_i (200 B per vertex)
   std::vector<SgsVertexTerms> sgs_terms_;  ///< SGS only: c and H per vertex (16 B per vertex)
+  mesh::ImplicitLines lines_;              ///< line SGS only: the lines and their colouring
+  LineSgsFactors line_factors_;            ///< line SGS only
   std::optional<GradientOperator> gradient_;
   std::optional<LimiterField> limiter_;
   std::vector<Gradient5> grad_;

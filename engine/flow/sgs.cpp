@@ -65,6 +65,11 @@ void assemble(const Gas& gas, const FlowGeometry& g, const SgsDiagonalInput& in,
   for_vertices(in.w.size(), [&](std::size_t v) { block(v) = edge_block(gas, g, in, v); });
   const mesh::MedianDual& d = *g.dual;
   for (std::size_t m = 0; m < d.boundary.size(); ++m) {
+    // A no-slip wall's flux (0, p S, p (u_wall . S)) has no mass row, its momentum rows are
+    // replaced below, and its energy row is p's derivative times the wall's normal speed: its
+    // spectral radius, which would damp the wall vertices' mass and energy as if mass crossed
+    // the wall, is left out (at rest exactly; moving, the energy row's p u_wall . S part is).
+    if (g.marker_kind[m] == BoundaryKind::no_slip_wall) continue;
     const mesh::BoundaryMetrics& b = d.boundary[m];
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, b.vertices.size(), grain),
                       [&](const tbb::blocked_range<std::size_t>& r) {

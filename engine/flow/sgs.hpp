@@ -6,8 +6,9 @@
 // A+- = (A +- omega rho_A I) / 2 of flux_jacobian.hpp at the vertex's own state),
 //   D_i dU_i + sum_j (A-_j(S_ij) - lambda_v,ij I) dU_j = -R_i,
 //   D_i = (V_i / dt_i) I + sum_j A+_i(S_ij) + (1/2) sum_b rho_b,i I + sum_j lambda_v,ij I,
-// (rho_b,i = |V_r| + c |S_b,i| of the vertex's boundary faces at W_i: the far-field, wall,
-// symmetry and interface faces enter approximately, through their spectral radius only;
+// (rho_b,i = |V_r| + c |S_b,i| of the vertex's boundary faces at W_i: the far-field, slip-wall,
+// symmetry and interface faces enter approximately, through their spectral radius only; no-slip
+// wall faces, whose flux has no mass row and whose momentum rows are replaced, not at all;
 // lambda_v,ij the viscous spectral radius of the edge, the Laplacian part of the viscous flux's
 // Jacobian), is
 // relaxed by symmetric Gauss-Seidel sweeps: colours ascending, then descending, each vertex

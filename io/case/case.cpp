@@ -380,6 +380,7 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     fl.gradient = f["gradient"].value_or(fl.gradient);
     fl.limiter = f["limiter"].value_or(fl.limiter);
     fl.venkat_k = f["venkat_k"].value_or(fl.venkat_k);
+    fl.venkat_range_fraction = f["venkat_range_fraction"].value_or(fl.venkat_range_fraction);
     fl.cfl = f["cfl"].value_or(fl.cfl);
     fl.cfl_start = f["cfl_start"].value_or(fl.cfl_start);
     fl.cfl_ramp_iterations = f["cfl_ramp_iterations"].value_or(fl.cfl_ramp_iterations);

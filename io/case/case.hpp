@@ -116,6 +116,7 @@ struct FlowSpec {
   double inner_orders = 3.0;
   int sgs_sweeps = 1;
   bool second_order = true;
+  double venkat_range_fraction = 1e-3;
   double venkat_k = 5.0, cfl = 50.0, cfl_start = 5.0, lusgs_omega = 1.5;
   std::int64_t cfl_ramp_iterations = 50, max_iterations = 2000;
   double residual_orders = 8.0;

@@ -288,21 +288,26 @@ schema::Key make_case_schema() {
           .default_to("venkatakrishnan"),
       floating("venkat_k", "", "Venkatakrishnan's constant K (eps^2 = (K h)^3).").at_least(0.0)
           .default_to(5.0),
+      floating("venkat_range_fraction", "", "Venkatakrishnan's guard f: eps^2 is at least "
+               "(f R)^2, R the variable's range over the grid, so that variations far below "
+               "it are not limited where (K h)^3 is negligible (docs/theory/flow-numerics.md)."
+               ).at_least(0.0).default_to(1e-3),
       floating("cfl", "", "CFL number of the local time step after the ramp.").above(0.0)
           .default_to(50.0),
       floating("cfl_start", "", "CFL number of the first iteration.").above(0.0)
           .default_to(5.0),
       integer("cfl_ramp_iterations", "", "Iterations over which the CFL number grows "
               "geometrically from cfl_start to cfl.").at_least(0).default_to(std::int64_t{50}),
-      one_of("implicit", {"lusgs", "sgs"}, "Pseudo-time solver: matrix-free LU-SGS, or "
-             "symmetric Gauss-Seidel with flux Jacobians (docs/theory/flow-solver.md).")
+      one_of("implicit", {"lusgs", "sgs", "line_sgs"}, "Pseudo-time solver: matrix-free LU-SGS, "
+             "symmetric Gauss-Seidel with flux Jacobians, or its line-implicit form along the "
+             "lines of strong coupling from the no-slip walls (docs/theory/flow-solver.md).")
           .default_to("lusgs"),
       one_of("symmetry", {"weak", "strong"}, "Symmetry planes: the weak (flux) condition only, "
              "or also strongly, the normal momentum removed at their vertices after every "
              "update (needed by SGS at large CFL on quasi-2-D grids, docs/theory/flow-solver.md)."
              ).default_to("weak"),
-      integer("sgs_sweeps", "", "Symmetric sweeps of SGS per iteration.").in_range(1, 20)
-          .default_to(std::int64_t{1}).when("implicit", {"sgs"}),
+      integer("sgs_sweeps", "", "Symmetric sweeps of SGS or line SGS per iteration.").in_range(1, 20)
+          .default_to(std::int64_t{1}).when("implicit", {"sgs", "line_sgs"}),
       floating("lusgs_omega", "", "Factor omega on the spectral radius in the implicit "
                "operator (>= 1).").at_least(1.0).default_to(1.5),
       integer("max_iterations", "", "Iteration limit (steady).").at_least(1)

@@ -46,6 +46,32 @@ inline std::unique_ptr<Box> make_box(BoundaryKind sides, BoundaryKind floor, int
   return b;
 }
 
+/// A unit box of n x n x levels blocks (`pattern`, unperturbed) whose z levels grow
+/// geometrically from `first_height_m` by `growth` until their spacing reaches the horizontal
+/// one, 1 / n, and stay at that spacing above: a boundary-layer grid over the floor z = 0
+/// (aspect ratio n first_height_m : 1 at the wall). Markers as in make_box.
+inline std::unique_ptr<Box> make_stretched_box(BoundaryKind sides, BoundaryKind floor, int n,
+                                               int levels, double first_height_m, double growth,
+                                               mesh::BoxPattern pattern = mesh::BoxPattern::prism) {
+  auto b = std::make_unique<Box>();
+  mesh::BoxSpec s;
+  s.cells = {n, n, levels};
+  s.pattern = pattern;
+  b->mesh = mesh::make_box_mesh(s);
+  std::vector<double> z{0.0};
+  for (double dz = first_height_m; static_cast<int>(z.size()) <= levels; dz *= growth)
+    z.push_back(z.back() + std::min(dz, 1.0 / n));
+  for (Vec3& x : b->mesh.points()) x.z = z[static_cast<std::size_t>(std::lround(x.z * levels))];
+  mesh::prepare_boundary(b->mesh, "stretched box");
+  b->dual = mesh::build_median_dual(b->mesh);
+  b->geometry = make_flow_geometry(b->mesh.points(), b->dual, [&](const std::string& m) {
+    if (m == "ymin" || m == "ymax") return sides;
+    if (m == "zmin") return floor;
+    return BoundaryKind::farfield;
+  });
+  return b;
+}
+
 /// Largest deviation from the free stream f, per component relative to rho, |u| and p.
 inline double max_deviation(std::span<const State5> w, const Prim& f) {
   const State5 ref = to_array(f);

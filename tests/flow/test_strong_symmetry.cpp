@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "engine/flow/flow_solver.hpp"
 #include "engine/flow/freestream.hpp"
@@ -51,23 +52,35 @@ std::unique_ptr<Slab> make_slab() {
 
 struct Outcome {
   double drop = 0.0;          ///< orders below the largest residual
+  double largest = 0.0;       ///< the largest residual
   double max_spanwise = 0.0;  ///< max |v| / |u_inf|
+  std::vector<State5> state;  ///< the last primitive state
 };
 
-Outcome run(const Slab& slab, bool strong, int iterations) {
-  const Gas gas;
-  const double mach = 0.3, temperature = 288.15;
+SolverOptions options(bool strong, ImplicitScheme implicit = ImplicitScheme::sgs) {
   SolverOptions o;
   o.model = FlowModel::laminar;
   o.second_order = true;
   o.limiter.kind = LimiterKind::none;
-  o.implicit = ImplicitScheme::sgs;
+  o.implicit = implicit;
   o.sgs_sweeps = 2;
   o.omega = 1.0;
   o.strong_symmetry = strong;
-  const double pressure = reynolds_pressure(gas, o.transport, mach, temperature, 1e4, 1.0);
-  const Prim inf = freestream_state(gas, {mach, 0.0, 0.0, pressure, temperature});
-  FlowSolver solver(gas, slab.geometry, inf, o);
+  return o;
+}
+
+/// Mach 0.3 at 288.15 K, Re 1e4 on 1 m.
+Prim slab_freestream() {
+  const Gas gas;
+  const double mach = 0.3, temperature = 288.15;
+  const double pressure = reynolds_pressure(gas, Transport{}, mach, temperature, 1e4, 1.0);
+  return freestream_state(gas, {mach, 0.0, 0.0, pressure, temperature});
+}
+
+Outcome run(const Slab& slab, bool strong, int iterations,
+            ImplicitScheme implicit = ImplicitScheme::sgs) {
+  const Prim inf = slab_freestream();
+  FlowSolver solver(Gas{}, slab.geometry, inf, options(strong, implicit));
   Outcome r;
   double largest = 0.0, last = 0.0;
   for (int k = 0; k < iterations; ++k) {
@@ -79,24 +92,34 @@ Outcome run(const Slab& slab, bool strong, int iterations) {
       r.max_spanwise = std::max(r.max_spanwise, std::abs(w[2]) / norm(inf.u));
   }
   r.drop = std::isfinite(last) && last > 0.0 ? std::log10(largest / last) : 0.0;
-  std::cout << (strong ? "strong" : "weak") << " symmetry, SGS CFL 1000: residual dropped "
-            << r.drop << " orders in " << iterations
+  r.largest = largest;
+  r.state.assign(solver.primitive().begin(), solver.primitive().end());
+  std::cout << (strong ? "strong" : "weak") << " symmetry, " << implicit_scheme_name(implicit)
+            << " CFL 1000: residual dropped " << r.drop << " orders in " << iterations
             << " iterations; max |v| / |u_inf| = " << r.max_spanwise << "\n";
   return r;
 }
 
-// Tolerances: the strong run must drop 4 orders in 3000 iterations (measured 4.46; the
-// point-implicit sweeps are slow on the floor's stretched cells) and keep v exactly 0 (the plane
-// normals are exactly +-y: the projection leaves no round-off). The weak condition alone lets v
-// grow (0.41 % of the stream after 100 iterations here; on the Gmsh plate grid of
-// cases/laminar-flat-plate it grows without bound at this CFL).
+// Tolerances: the strong run must drop 7 orders in 3000 iterations (measured 7.62; 4.46 while the
+// SGS blocks still took the no-slip wall faces' spectral radius, sgs.cpp) and keep v exactly 0
+// (the plane normals are exactly +-y: the projection leaves no round-off). The weak condition
+// alone lets v grow (0.43 % of the stream after 100 iterations here; on the Gmsh plate grid of
+// cases/laminar-flat-plate it grows without bound at this CFL). Line SGS (line_sgs.hpp) must
+// reach 8 orders (measured 8.27), and its state must be a steady state of point SGS too: the
+// steady equations do not depend on the implicit scheme.
 TEST(StrongSymmetry, QuasiTwoDimensionalBoundaryLayerConvergesWithSgsAtLargeCfl) {
   const auto slab = make_slab();
   const Outcome strong = run(*slab, true, 3000);
-  EXPECT_GE(strong.drop, 4.0);
+  EXPECT_GE(strong.drop, 7.0);
   EXPECT_EQ(strong.max_spanwise, 0.0);
   const Outcome weak = run(*slab, false, 100);
   EXPECT_GT(weak.max_spanwise, 1e-3);
+  const Outcome line = run(*slab, true, 3000, ImplicitScheme::line_sgs);
+  EXPECT_GE(line.drop, 8.0);
+  EXPECT_EQ(line.max_spanwise, 0.0);
+  FlowSolver point(Gas{}, slab->geometry, slab_freestream(), options(true));
+  point.set_primitive(line.state);
+  EXPECT_LT(point.iterate(), 1e-8 * line.largest);
 }
 
 TEST(StrongSymmetry, ProjectionKeepsDensityAndPressure) {
