@@ -5,8 +5,8 @@
 # tmr-flat-plate.md.
 #
 #   bash scripts/validate-flow.sh [steady] [steady-fine] [fluxes] [pitching-order] [pitching-lusgs]
-#                                 [plate] [tmr-plate] [tmr-plate-sst]
-#   (default: all eight)
+#                                 [plate] [tmr-plate] [tmr-plate-sst] [rans-wing]
+#   (default: all nine)
 #
 # steady          the steady wing (cases/agard445-wing-steady) on the coarse and medium grids
 # steady-fine     the same on the fine grid (76 619 vertices): the time to 8 orders
@@ -24,6 +24,9 @@
 #                 Cf(x) against correlations, u+(y+) (tools/plate_turbulent.py)
 # tmr-plate-sst   the same plate with SST-2003 (cases/tmr-flat-plate/case-sst.toml, 25 000
 #                 iterations, 13-20 minutes), against the TMR's SST results
+# rans-wing       the wing with Spalart-Allmaras at Re 1.58e6 on the layered coarse grid
+#                 (cases/agard445-wing-steady/case-sa.toml, 800 line-SGS iterations, 7-9
+#                 minutes on 2 threads): CL, CD (pressure and friction) and their last changes
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/build/validation/flow
@@ -31,7 +34,8 @@ mtsflow=${MTSFLOW:-$root/build/release/app/mtsflow}
 python=/usr/bin/python3
 tasks=("$@")
 [ ${#tasks[@]} -eq 0 ] &&
-  tasks=(steady steady-fine fluxes pitching-order pitching-lusgs plate tmr-plate tmr-plate-sst)
+  tasks=(steady steady-fine fluxes pitching-order pitching-lusgs plate tmr-plate tmr-plate-sst
+    rans-wing)
 if [ -z "${MTSFLOW:-}" ]; then
   cmake --preset release > /dev/null
   cmake --build --preset release -j "$(nproc)" --target mtsflow > /dev/null
@@ -135,9 +139,18 @@ PY
       $python "$root/tools/plate_turbulent.py" "$out/tmr-plate-sst" --model sst \
         --reynolds-per-m 5e6 --temperature 300 --table --plot "$out/tmr-plate-sst.png"
       ;;
+    rans-wing)
+      sed -e "s|^boundary_layer = true|boundary_layer = true\n$section|" \
+        "$root/cases/agard445-wing-steady/case-sa.toml" > "$out/rans-wing.toml"
+      run rans-wing
+      tail -n 3 "$out/rans-wing/report.txt"
+      awk -F, 'NR > 1 && (NR - 1) % 100 == 0 {
+        printf "iteration %5d  drop %.2f orders  CL %.5f  CD %.6f\n", $1, $4, $6, $7 }' \
+        "$out/rans-wing/history.csv"
+      ;;
     *)
       echo "unknown task '$task' (expected steady, steady-fine, fluxes, pitching-order," \
-        "pitching-lusgs, plate, tmr-plate or tmr-plate-sst)" >&2
+        "pitching-lusgs, plate, tmr-plate, tmr-plate-sst or rans-wing)" >&2
       exit 1
       ;;
   esac

@@ -535,7 +535,7 @@ void FlowSolver::update() {
 
 SstContext FlowSolver::sst_context() const {
   return {w_,   grad_,  viscosity_, &*gradient_, sa_time_term_, options_.time != TimeScheme::steady,
-          bdf_, vol_n_, vol_nm1_};
+          bdf_, vol_n_, vol_nm1_,   &lines_};
 }
 
 void FlowSolver::turbulence_residual() {
@@ -594,7 +594,8 @@ void FlowSolver::turbulence_update() {
   const SaResidualOutput coefficients{sa_residual_, sa_edge_mass_, sa_edge_diffusion_, sa_outflow_,
                                       sa_jacobian_};
   sa_implicit_diagonal(*geometry_, w_, sa_time_term_, coefficients, sa_diagonal_);
-  sa_implicit_solve(*geometry_, {w_, sa_residual_, sa_diagonal_, sa_edge_mass_, sa_edge_diffusion_},
+  sa_implicit_solve(*geometry_,
+                    {w_, sa_residual_, sa_diagonal_, sa_edge_mass_, sa_edge_diffusion_, &lines_},
                     sa_delta_, options_.turbulence_sweeps);
   const bool clip = options_.model == FlowModel::sa;
   for_vertices(u_.size(), [&](std::size_t v) {

@@ -2,8 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <tbb/blocked_range.h>
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/flow/vertex_loops.hpp"
 #include "engine/flow/viscous_flux.hpp"
@@ -135,9 +138,88 @@ double relax(const FlowGeometry& g, const SaSweepInput& in, std::span<const doub
 
 }  // namespace
 
+namespace {
+
+/// O_vj of graph slot s of vertex v.
+double off_diagonal(const FlowGeometry& g, const SaSweepInput& in, std::size_t s) {
+  const mesh::VertexGraph& graph = g.graph;
+  const auto j = static_cast<std::size_t>(graph.neighbour[s]);
+  const auto e = static_cast<std::size_t>(graph.edge[s]);
+  const double m = graph.sign[s] * in.edge_mass_flux[e];  // from v to j
+  return (std::min(m, 0.0) - in.edge_diffusion[e]) / in.w[j][0];
+}
+
+/// Line entity e solved exactly along itself; c and xp: scratch by position.
+void relax_line(const FlowGeometry& g, const SaSweepInput& in, std::span<double> x,
+                std::span<double> c, std::span<double> xp, Index e) {
+  const mesh::ImplicitLines& lines = *in.lines;
+  const std::span<const Index> vs = lines.entity(e);
+  const auto p0 = static_cast<std::size_t>(lines.first[static_cast<std::size_t>(e)]);
+  const mesh::VertexGraph& graph = g.graph;
+  double lower = 0.0;  // O_k,k-1
+  for (std::size_t k = 0; k < vs.size(); ++k) {
+    const auto v = static_cast<std::size_t>(vs[k]);
+    const Index before = k > 0 ? vs[k - 1] : -1, after = k + 1 < vs.size() ? vs[k + 1] : -1;
+    double b = -in.residual[v], upper = 0.0;
+    lower = 0.0;
+    if (!g.no_slip[v])
+      for (std::int64_t q = graph.begin(vs[k]); q < graph.end(vs[k]); ++q) {
+        const auto s = static_cast<std::size_t>(q);
+        const Index j = graph.neighbour[s];
+        const double o = off_diagonal(g, in, s);
+        if (j == before)
+          lower = o;
+        else if (j == after)
+          upper = o;
+        else
+          b -= o * x[static_cast<std::size_t>(j)];
+      }
+    else
+      b = 0.0;
+    const double pivot = in.diagonal[v] - (k > 0 ? lower * c[p0 + k - 1] : 0.0);
+    c[p0 + k] = upper / pivot;
+    xp[p0 + k] = (b - (k > 0 ? lower * xp[p0 + k - 1] : 0.0)) / pivot;
+  }
+  x[static_cast<std::size_t>(vs.back())] = xp[p0 + vs.size() - 1];
+  for (std::size_t k = vs.size() - 1; k-- > 0;)
+    x[static_cast<std::size_t>(vs[k])] =
+        xp[p0 + k] - c[p0 + k] * x[static_cast<std::size_t>(vs[k + 1])];
+}
+
+void line_solve(const FlowGeometry& g, const SaSweepInput& in, std::span<double> x, int sweeps) {
+  const mesh::ImplicitLines& lines = *in.lines;
+  std::vector<double> c(static_cast<std::size_t>(lines.line_vertex_count()));
+  std::vector<double> xp(c.size());
+  const auto colour = [&](int col) {
+    const std::span<const Index> es = lines.entities_of(col);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, es.size(), 64),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                          const Index e = es[k];
+                          if (e < lines.line_count)
+                            relax_line(g, in, x, c, xp, e);
+                          else {
+                            const auto v = static_cast<std::size_t>(lines.entity(e)[0]);
+                            x[v] = relax(g, in, x, v);
+                          }
+                        }
+                      });
+  };
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (int col = 0; col < lines.colour_count(); ++col) colour(col);
+    for (int col = lines.colour_count() - 1; col >= 0; --col) colour(col);
+  }
+}
+
+}  // namespace
+
 void sa_implicit_solve(const FlowGeometry& g, const SaSweepInput& in, std::span<double> x,
                        int sweeps) {
   std::fill(x.begin(), x.end(), 0.0);
+  if (in.lines != nullptr && in.lines->entity_count() > 0) {
+    line_solve(g, in, x, sweeps);
+    return;
+  }
   const int colours = g.vertex_colours.colour_count();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (int c = 0; c < colours; ++c)

@@ -25,7 +25,10 @@
 //   O_ij = (min(m_ij, 0) - a_ij) / rho_j,
 // relaxed by symmetric Gauss-Seidel sweeps in the vertex colouring (colours ascending, then
 // descending, each vertex with its neighbours' latest values, x = 0 at the start and at no-slip
-// vertices).
+// vertices), or, given implicit lines (line SGS, mesh/implicit_lines.hpp), in the lines'
+// colouring, each line solved exactly for its couplings along itself (scalar Thomas algorithm:
+// c'_k = O_k,k+1 / p_k, x'_k = (b_k - O_k,k-1 x'_k-1) / p_k, p_k = D_k - O_k,k-1 c'_k-1, then
+// x_k = x'_k - c'_k x_k+1), the other neighbours at their latest values.
 #include <span>
 
 #include "engine/core/vec3.hpp"
@@ -33,6 +36,7 @@
 #include "engine/flow/gas.hpp"
 #include "engine/flow/gradient.hpp"
 #include "engine/flow/turbulence_sa.hpp"
+#include "engine/mesh/implicit_lines.hpp"
 
 namespace mtsflow::flow {
 
@@ -75,6 +79,8 @@ struct SaSweepInput {
   std::span<const double> diagonal;        ///< D_i
   std::span<const double> edge_mass_flux;  ///< m_ij
   std::span<const double> edge_diffusion;  ///< a_ij
+  /// Line SGS's lines, or null (or with no entities) for the point sweeps.
+  const mesh::ImplicitLines* lines = nullptr;
 };
 
 /// `sweeps` (>= 1) symmetric Gauss-Seidel sweeps from x = 0; writes x = delta(rho nu~).

@@ -169,7 +169,8 @@ void SstEquations::update(const SstContext& ctx, std::span<double> eddy) {
                          std::vector<double>& rho_phi) {
     const SaResidualOutput coefficients{residual, edge_mass_, diffusion, outflow, jacobian};
     sa_implicit_diagonal(g, ctx.w, ctx.time_term, coefficients, diagonal_);
-    sa_implicit_solve(g, {ctx.w, residual, diagonal_, edge_mass_, diffusion}, delta_, sweeps_);
+    sa_implicit_solve(g, {ctx.w, residual, diagonal_, edge_mass_, diffusion, ctx.lines}, delta_,
+                      sweeps_);
     // Positivity: never below a tenth of the previous value.
     for_vertices(ctx.w.size(), [&](std::size_t v) {
       rho_phi[v] = std::max(rho_phi[v] + delta_[v], 0.1 * rho_phi[v]);

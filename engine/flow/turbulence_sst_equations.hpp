@@ -18,6 +18,7 @@
 #include "engine/flow/gas.hpp"
 #include "engine/flow/gradient.hpp"
 #include "engine/flow/turbulence_sst.hpp"
+#include "engine/mesh/implicit_lines.hpp"
 
 namespace mtsflow::flow {
 
@@ -33,6 +34,8 @@ struct SstContext {
   bool unsteady = false;
   std::array<double, 3> bdf{};
   std::span<const double> volume_n, volume_nm1;
+  /// Line SGS's lines (the k and omega sweeps then run along them), or null.
+  const mesh::ImplicitLines* lines = nullptr;
 };
 
 class SstEquations {

@@ -20,6 +20,7 @@
 #include "engine/flow/flow_solver.hpp"
 #include "engine/flow/freestream.hpp"
 #include "engine/flow/line_sgs.hpp"
+#include "engine/flow/turbulence_sa_residual.hpp"
 #include "engine/mesh/implicit_lines.hpp"
 
 namespace mtsflow::flow {
@@ -222,6 +223,63 @@ TEST(LineSgs, RowsOfTheLastColourAreSolvedExactlyAndSweepsSolveTheSystem) {
   EXPECT_LT(c.worst_row(blocks, du), 1e-11);
 }
 
+TEST(LineSgs, TurbulenceSweepsSolveTheirLinesExactly) {
+  // The scalar system of the SA and SST sweeps (turbulence_sa_residual.hpp) on the layer box:
+  // mass fluxes of the varied state, diffusion coefficients of a boundary layer, D_i dominant
+  // by 10 % of the off-diagonal sum (the implicit operator at CFL -> infinity).
+  const LinearCase c;
+  const FlowGeometry& g = c.box->geometry;
+  const mesh::ImplicitLines lines = lines_of(*c.box);
+  const std::size_t n = c.w.size(), edges = c.box->dual.edges.size();
+  std::vector<double> mass(edges), diffusion(edges), diagonal(n, 0.0), residual(n);
+  for (std::size_t e = 0; e < edges; ++e) {
+    const auto i = static_cast<std::size_t>(c.box->dual.edges.i[e]);
+    const auto j = static_cast<std::size_t>(c.box->dual.edges.j[e]);
+    const Prim wi = prim_from_array(c.w[i]), wj = prim_from_array(c.w[j]);
+    mass[e] = 0.5 * (wi.rho + wj.rho) * dot(0.5 * (wi.u + wj.u), c.box->dual.edge_area[e]);
+    diffusion[e] = 50.0 * c.edge_viscous[e];
+  }
+  for (Index v = 0; v < static_cast<Index>(n); ++v) {
+    for (std::int64_t s = g.graph.begin(v); s < g.graph.end(v); ++s) {
+      const auto e = static_cast<std::size_t>(g.graph.edge[static_cast<std::size_t>(s)]);
+      const double m = g.graph.sign[static_cast<std::size_t>(s)] * mass[e];
+      diagonal[static_cast<std::size_t>(v)] +=
+          1.1 * (std::max(m, 0.0) + diffusion[e]) / c.w[static_cast<std::size_t>(v)][0];
+    }
+    residual[static_cast<std::size_t>(v)] = c.residual[static_cast<std::size_t>(v)][0];
+    if (g.no_slip[static_cast<std::size_t>(v)]) diagonal[static_cast<std::size_t>(v)] = 1.0;
+  }
+  const auto row = [&](std::span<const double> x, Index v) {
+    const auto i = static_cast<std::size_t>(v);
+    if (g.no_slip[i]) return std::abs(x[i]);
+    double r = diagonal[i] * x[i] + residual[i];
+    for (std::int64_t s = g.graph.begin(v); s < g.graph.end(v); ++s) {
+      const auto q = static_cast<std::size_t>(s);
+      const auto j = static_cast<std::size_t>(g.graph.neighbour[q]);
+      const double m = g.graph.sign[q] * mass[static_cast<std::size_t>(g.graph.edge[q])];
+      r += (std::min(m, 0.0) - diffusion[static_cast<std::size_t>(g.graph.edge[q])]) / c.w[j][0] *
+           x[j];
+    }
+    return std::abs(r) / (std::abs(residual[i]) + 1e-300);
+  };
+  const auto worst = [&](std::span<const double> x) {
+    double m = 0.0;
+    for (Index v = 0; v < static_cast<Index>(n); ++v) m = std::max(m, row(x, v));
+    return m;
+  };
+  std::vector<double> x(n), point(n);
+  sa_implicit_solve(g, {c.w, residual, diagonal, mass, diffusion, &lines}, x, 1);
+  for (const Index e : lines.entities_of(0))
+    for (const Index v : lines.entity(e)) EXPECT_LT(row(x, v), 1e-11) << v;
+  sa_implicit_solve(g, {c.w, residual, diagonal, mass, diffusion, &lines}, x, 6);
+  sa_implicit_solve(g, {c.w, residual, diagonal, mass, diffusion}, point, 6);
+  std::cout << "6 turbulence sweeps: largest relative row residual, lines " << worst(x)
+            << ", points " << worst(point) << "\n";
+  EXPECT_GT(worst(point), 100.0 * worst(x));
+  sa_implicit_solve(g, {c.w, residual, diagonal, mass, diffusion, &lines}, x, 40);
+  EXPECT_LT(worst(x), 1e-11);
+}
+
 TEST(LineSgs, BitsDoNotDependOnTheThreadCount) {
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.3, 2.0, 0.0, 1e5, 288.15});
@@ -232,12 +290,13 @@ TEST(LineSgs, BitsDoNotDependOnTheThreadCount) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(t));
     SolverOptions o;
-    o.model = FlowModel::laminar;
+    o.model = FlowModel::sa;
     o.implicit = ImplicitScheme::line_sgs;
     o.sgs_sweeps = 2;
     o.cfl = 100.0;
     o.second_order = true;
     FlowSolver solver(gas, box->geometry, inf, o);
+    solver.set_wall_distance(test::floor_distance(*box));
     for (int k = 0; k < 10; ++k) solver.iterate();
     result[t - 1].assign(solver.primitive().begin(), solver.primitive().end());
   }

@@ -77,6 +77,23 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_EQ(hex.flow->cfl, 20.0);
 }
 
+// The RANS wing: the Euler case's conditions at the reference Reynolds number with prism layers,
+// line SGS and the limiter's guard from the case file.
+TEST(CaseFileExamples, RansWingParses) {
+  const Case euler = load_case(source_dir + "/cases/agard445-wing-steady/case.toml");
+  const Case sa = load_case(source_dir + "/cases/agard445-wing-steady/case-sa.toml");
+  ASSERT_TRUE(sa.flow.has_value());
+  EXPECT_EQ(sa.flow->model, "sa");
+  EXPECT_EQ(sa.flow->implicit, "line_sgs");
+  EXPECT_EQ(sa.flow->gradient, "green_gauss");
+  EXPECT_DOUBLE_EQ(sa.flow->venkat_range_fraction, 0.05);
+  EXPECT_DOUBLE_EQ(euler.flow->venkat_range_fraction, 1e-3);
+  EXPECT_DOUBLE_EQ(sa.flow->reynolds_number, 1.58e6);
+  EXPECT_EQ(sa.flow->mach, euler.flow->mach);
+  EXPECT_EQ(sa.flow->angle_of_attack_deg, euler.flow->angle_of_attack_deg);
+  EXPECT_TRUE(sa.geometry.boundary_layer);
+}
+
 TEST(CaseSchemaMarkdown, DocsMatchTheSchema) {
   const std::string path = source_dir + "/docs/case-format.md";
   std::ifstream in(path, std::ios::binary);
