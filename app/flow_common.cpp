@@ -120,6 +120,20 @@ void set_wall_distance(const io::Case& c, const PreparedGrid& g, const flow::Flo
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
+void add_flow_state(io::CheckpointData& data, const std::string& grid,
+                    const flow::FlowSolver& solver) {
+  const std::string prefix = "flow/" + grid + "/";
+  std::vector<double>& state = data.reals[prefix + "conservative"];
+  state.clear();
+  for (const flow::State5& x : solver.conservative()) state.insert(state.end(), x.begin(), x.end());
+  if (const flow::SstEquations* sst = solver.sst()) {
+    data.reals[prefix + "k"].assign(sst->k().begin(), sst->k().end());
+    data.reals[prefix + "omega"].assign(sst->omega().begin(), sst->omega().end());
+  } else if (solver.turbulent()) {
+    data.reals[prefix + "nu_tilde"].assign(solver.turbulence().begin(), solver.turbulence().end());
+  }
+}
+
 void log_implicit_lines(const flow::FlowSolver& solver) {
   const mesh::ImplicitLines& lines = solver.implicit_lines();
   if (lines.first.empty()) return;

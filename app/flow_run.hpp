@@ -2,12 +2,14 @@
 // The flow solver in the command line: a case's [flow] table on its prepared grids.
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "app/grids.hpp"
 #include "engine/flow/flow_solver.hpp"
 #include "engine/flow/forces.hpp"
 #include "io/case/case.hpp"
+#include "io/hdf5/checkpoint.hpp"
 #include "io/vtk/field.hpp"
 
 namespace mtsflow::app {
@@ -50,6 +52,11 @@ struct FlowFields {
 FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
                        double q_inf);
 
+/// The solver's state into a checkpoint: "flow/GRID/conservative" (5 per vertex), and for a
+/// turbulence model "flow/GRID/nu_tilde" (SA, m^2/s) or "flow/GRID/k" (J/kg) and
+/// "flow/GRID/omega" (1/s) (SST), one per vertex.
+void add_flow_state(io::CheckpointData& data, const std::string& grid,
+                    const flow::FlowSolver& solver);
 /// Line SGS: logs the count of lines, the vertices on them and the colours; nothing otherwise.
 void log_implicit_lines(const flow::FlowSolver& solver);
 /// The viscosity law and Prandtl number of [flow].

@@ -107,9 +107,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   io::CheckpointData data;
   data.integers["iteration"] = {it};
   data.strings["case"] = c.name;
-  std::vector<double> state;
-  for (const flow::State5& x : solver.conservative()) state.insert(state.end(), x.begin(), x.end());
-  data.reals["flow/" + g.grid.name + "/conservative"] = state;
+  add_flow_state(data, g.grid.name, solver);
   io::write_checkpoint((out / "checkpoint.h5").string(), data);
   std::ofstream(dump_graph.empty() ? out / "flow_graph.dot" : dump_graph)
       << iteration.stages().dot();

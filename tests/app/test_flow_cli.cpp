@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/history.hpp"
 
 namespace {
@@ -212,7 +213,17 @@ TEST(FlowCli, SpalartAllmarasRunWritesItsTurbulenceFields) {
   const std::size_t at = vtu.find("Name=\"eddy_viscosity_ratio\"");
   ASSERT_NE(at, std::string::npos);
   const double max_ratio = value_after(vtu.substr(at), "RangeMax=\"");
-  EXPECT_GT(max_ratio, 2.0) << vtu.substr(at, 200);
+  EXPECT_GT(max_ratio, 2.0) << vtu.substr(at,
+                                          200);  // The checkpoint carries nu~ with the mean flow:
+                                                 // one per vertex, zero on the floor, above the
+  // free stream's in the boundary layer.
+  const mtsflow::io::CheckpointData checkpoint =
+      mtsflow::io::read_checkpoint((dir / "out" / "checkpoint.h5").string());
+  const std::vector<double>& nu = checkpoint.reals.at("flow/box/nu_tilde");
+  EXPECT_EQ(5 * nu.size(), checkpoint.reals.at("flow/box/conservative").size());
+  EXPECT_EQ(*std::min_element(nu.begin(), nu.end()), 0.0);
+  EXPECT_GT(*std::max_element(nu.begin(), nu.end()), 10.0 * nu.back());
+  EXPECT_EQ(checkpoint.reals.count("flow/box/k"), 0u);
 }
 
 TEST(FlowCli, SstRunWritesItsTurbulenceFields) {
@@ -232,6 +243,16 @@ TEST(FlowCli, SstRunWritesItsTurbulenceFields) {
   EXPECT_NE(vtu.find("Name=\"turbulent_kinetic_energy\""), std::string::npos);
   EXPECT_NE(vtu.find("Name=\"specific_dissipation\""), std::string::npos);
   EXPECT_EQ(vtu.find("Name=\"nu_tilde\""), std::string::npos);
+  const mtsflow::io::CheckpointData checkpoint =
+      mtsflow::io::read_checkpoint((dir / "out" / "checkpoint.h5").string());
+  const std::size_t n = checkpoint.reals.at("flow/box/conservative").size() / 5;
+  for (const char* name : {"flow/box/k", "flow/box/omega"}) {
+    const std::vector<double>& x = checkpoint.reals.at(name);
+    EXPECT_EQ(x.size(), n) << name;
+    EXPECT_GE(*std::min_element(x.begin(), x.end()), 0.0) << name;  // k = 0 on the floor
+    EXPECT_GT(*std::max_element(x.begin(), x.end()), 0.0) << name;
+  }
+  EXPECT_EQ(checkpoint.reals.count("flow/box/nu_tilde"), 0u);
   const std::size_t at = vtu.find("Name=\"eddy_viscosity_ratio\"");
   ASSERT_NE(at, std::string::npos);
   const double max_ratio = value_after(vtu.substr(at), "RangeMax=\"");
