@@ -281,10 +281,16 @@ TEST(LineSgs, TurbulenceSweepsSolveTheirLinesExactly) {
 }
 
 TEST(LineSgs, BitsDoNotDependOnTheThreadCount) {
+  // 625 lines: each colour holds more lines than one chunk (64) of the parallel loops.
   const Gas gas;
   const Prim inf = freestream_state(gas, {0.3, 2.0, 0.0, 1e5, 288.15});
-  const auto box = make_stretched_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 8, 16,
+  const auto box = make_stretched_box(BoundaryKind::symmetry, BoundaryKind::no_slip_wall, 24, 16,
                                       first_height, growth);
+  const mesh::ImplicitLines lines = lines_of(*box);
+  std::size_t largest = 0;
+  for (int c = 0; c < lines.colour_count(); ++c)
+    largest = std::max(largest, lines.entities_of(c).size());
+  ASSERT_GT(largest, 64u);
   std::vector<State5> result[2];
   for (int t = 1; t <= 2; ++t) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
