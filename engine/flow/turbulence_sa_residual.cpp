@@ -119,6 +119,15 @@ void sa_implicit_diagonal(const FlowGeometry& g, std::span<const State5> w,
 
 namespace {
 
+/// O_vj of graph slot s of vertex v.
+double off_diagonal(const FlowGeometry& g, const SaSweepInput& in, std::size_t s) {
+  const mesh::VertexGraph& graph = g.graph;
+  const auto j = static_cast<std::size_t>(graph.neighbour[s]);
+  const auto e = static_cast<std::size_t>(graph.edge[s]);
+  const double m = graph.sign[s] * in.edge_mass_flux[e];  // from v to j
+  return (std::min(m, 0.0) - in.edge_diffusion[e]) / in.w[j][0];
+}
+
 /// x_v from -R_v and the neighbours' latest values.
 double relax(const FlowGeometry& g, const SaSweepInput& in, std::span<const double> x,
              std::size_t v) {
@@ -128,25 +137,9 @@ double relax(const FlowGeometry& g, const SaSweepInput& in, std::span<const doub
   for (std::int64_t k = graph.begin(static_cast<Index>(v)); k < graph.end(static_cast<Index>(v));
        ++k) {
     const auto s = static_cast<std::size_t>(k);
-    const auto j = static_cast<std::size_t>(graph.neighbour[s]);
-    const auto e = static_cast<std::size_t>(graph.edge[s]);
-    const double m = graph.sign[s] * in.edge_mass_flux[e];  // from v to j
-    b -= (std::min(m, 0.0) - in.edge_diffusion[e]) / in.w[j][0] * x[j];
+    b -= off_diagonal(g, in, s) * x[static_cast<std::size_t>(graph.neighbour[s])];
   }
   return b / in.diagonal[v];
-}
-
-}  // namespace
-
-namespace {
-
-/// O_vj of graph slot s of vertex v.
-double off_diagonal(const FlowGeometry& g, const SaSweepInput& in, std::size_t s) {
-  const mesh::VertexGraph& graph = g.graph;
-  const auto j = static_cast<std::size_t>(graph.neighbour[s]);
-  const auto e = static_cast<std::size_t>(graph.edge[s]);
-  const double m = graph.sign[s] * in.edge_mass_flux[e];  // from v to j
-  return (std::min(m, 0.0) - in.edge_diffusion[e]) / in.w[j][0];
 }
 
 /// Line entity e solved exactly along itself; c and xp: scratch by position.
