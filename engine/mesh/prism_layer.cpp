@@ -43,6 +43,8 @@ void check_spec(const PrismLayerSpec& s) {
           "smoothing_angle_deg must be in [0, 180)");
   require(s.concave_limit > 0.0 && s.concave_limit < 1.0, "concave_limit must be in (0, 1)");
   require(positive(s.turning_limit), "turning_limit must be positive");
+  require(std::isfinite(s.fan_length_m) && s.fan_length_m >= 0.0,
+          "fan_length_m must be a finite number >= 0");
   require(positive(s.gradation), "gradation must be positive");
   require(s.max_repair_passes >= 0, "max_repair_passes must be >= 0");
   require(s.pin_edge_angle_deg > 0.0 && s.pin_edge_angle_deg <= 180.0,
@@ -223,7 +225,13 @@ void limit_by_edges(const Wall& w, const std::vector<Vec3>& d, const PrismLayerS
     double limit = INFINITY;
     const double shrink = -dot(turn, e) / length;  // rate at which the top edge shortens
     if (shrink > 0.0) limit = spec.concave_limit * length / shrink;
-    if (norm(turn) > 0.0) limit = std::min(limit, spec.turning_limit * length / norm(turn));
+    if (norm(turn) > 0.0) {
+      // Converging directions keep the plain limit; diverging ones may fan to fan_length_m.
+      const double opening = shrink > 0.0
+                                 ? spec.turning_limit * length
+                                 : std::max(spec.turning_limit * length, spec.fan_length_m);
+      limit = std::min(limit, opening / norm(turn));
+    }
     thickness[p] = std::min(thickness[p], limit);
     thickness[q] = std::min(thickness[q], limit);
   }

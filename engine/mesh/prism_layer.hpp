@@ -36,6 +36,10 @@ struct PrismLayerSpec {
   /// it binds where the directions fan out, at sharp convex edges (a closed trailing edge) and
   /// round small radii: a top edge is at most (1 + turning_limit) times its wall edge.
   double turning_limit = 1.0;
+  /// Convex fans may open further: thickness <= max(turning_limit * edge length, fan_length_m)
+  /// / |d_u - d_v|, so that round a leading edge resolved by short wall edges the top edges
+  /// may grow to about fan_length_m (0: no allowance).
+  double fan_length_m = 0.0;
   /// Thickness changes at most by gradation * edge length from one vertex to the next.
   double gradation = 0.5;
   int max_repair_passes = 30;  ///< passes of "check, halve the thickness where it fails"

@@ -9,6 +9,7 @@ add_library(mtsflow_io_geometry
   grid_sizes.cpp
   grid_generate.cpp
   grid_boundary_layer.cpp
+  wing_surface.cpp
   grid_cache.cpp
   grid_outputs.cpp
 )

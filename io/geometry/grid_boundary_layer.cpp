@@ -311,7 +311,7 @@ std::vector<std::array<Index, 4>> fill_with_tetrahedra(const std::vector<Triangl
 
 mesh::Mesh mesh_with_boundary_layer(const io::GmshSession& session, const BoundaryLayerSpec& bl,
                                     const LayeredFaces& faces, const SizeFunction& size,
-                                    const std::string& context) {
+                                    double fan_length_m, const std::string& context) {
   io::gmsh_guard(context + ": Gmsh failed to mesh the surfaces; check the wing/store parameters",
                  [] { gmsh::model::mesh::generate(2); });
   if (const std::string errors = session.logged_errors(); !errors.empty())
@@ -345,6 +345,7 @@ mesh::Mesh mesh_with_boundary_layer(const io::GmshSession& session, const Bounda
   spec.first_height_m = bl.first_cell_height_m;
   spec.growth = bl.growth;
   spec.layers = bl.layers;
+  spec.fan_length_m = fan_length_m;
   const mesh::PrismLayers layers = [&] {
     try {
       return mesh::extrude_prism_layers(wall, wall_tri, spec, planes);

@@ -61,14 +61,44 @@ struct LayeredFaces {
 
 using SizeFunction = std::function<double(const Vec3&)>;
 
+/// A geometric progression of `intervals` spacings with ratio `ratio` (>= 1, growing from the
+/// fine end).
+struct Progression {
+  int intervals = 1;
+  double ratio = 1.0;
+};
+
+/// The progression from spacing h_start to about h_end along a curve of `length`: the count is
+/// the rounded solution of h_start (q^n - 1) / (q - 1) = length with q^(n-1) = h_end / h_start,
+/// the ratio then fitted so that the first spacing is h_start exactly. RunError if a spacing does
+/// not fit the length.
+Progression progression(double length, double h_start, double h_end);
+
+/// Spacings of the structured wing surface (docs/geometry.md, "Wing surface for prism layers"):
+/// first chordwise spacings at the leading and trailing edges (fractions of the local chord), the
+/// chordwise spacing at the max-thickness line and the spanwise spacing at the root [m], and the
+/// fan length of the prism layers' turning limit (PrismLayerSpec::fan_length_m).
+struct WingSurfaceSpacing {
+  double leading_edge_over_c = 0, max_thickness_m = 0, trailing_edge_over_c = 0, spanwise_m = 0;
+  double fan_length_m = 0;
+};
+WingSurfaceSpacing wing_surface_spacing(MeshLevel level);
+
+/// Makes the wing's four ruled faces (of `wing_faces`, in the synchronized model) transfinite:
+/// chordwise progressions from the leading edge to the max-thickness line and from the trailing
+/// edge to it, uniform spanwise; the flat tip face is left to the unstructured mesher.
+void set_structured_wing_surface(const std::vector<int>& wing_faces, const WingSpec& wing,
+                                 const WingSurfaceSpacing& spacing);
+
 /// Meshes the model's surfaces, extrudes the prism layers from the wall triangles (points on
 /// the symmetry plane march inside it), remeshes the symmetry plane around the layers' root
 /// outline, fills the space between the layers' top, the symmetry plane and the outer faces with
 /// tetrahedra (two more models in the same session) and merges: prisms, then tetrahedra;
 /// markers wall (the wall triangles), symmetry (its triangles and the prisms' side quads), outer.
 /// Every cell is checked (require_no_inverted). InputError naming `context` on failure.
+/// fan_length_m: PrismLayerSpec::fan_length_m (0: the top edges stay within twice the wall edges).
 mesh::Mesh mesh_with_boundary_layer(const io::GmshSession& session, const BoundaryLayerSpec& bl,
                                     const LayeredFaces& faces, const SizeFunction& size,
-                                    const std::string& context);
+                                    double fan_length_m, const std::string& context);
 
 }  // namespace mtsflow::geometry::detail

@@ -103,8 +103,10 @@ mesh::Mesh mesh_model(const GmshSession& session, const std::string& context,
 // `session`; it is written after the session is closed (write_mesh_msh opens its own).
 mesh::Mesh mesh_layered(std::optional<GmshSession>& session, const BoundaryLayerSpec& layer,
                         const detail::LayeredFaces& faces, const detail::SizeFunction& size,
-                        const std::string& context, const std::filesystem::path& msh_out) {
-  mesh::Mesh m = detail::mesh_with_boundary_layer(*session, layer, faces, size, context);
+                        double fan_length_m, const std::string& context,
+                        const std::filesystem::path& msh_out) {
+  mesh::Mesh m =
+      detail::mesh_with_boundary_layer(*session, layer, faces, size, fan_length_m, context);
   session.reset();
   if (!msh_out.empty()) io::write_mesh_msh(msh_out, m, io::MshEncoding::binary);
   return m;
@@ -114,6 +116,7 @@ mesh::Mesh background_grid(const ReferenceGeometry& g, MeshLevel level, bool fal
                            const std::filesystem::path& msh_out, const std::string& context) {
   const SectionTable section = read_section_table(g.wing.section_file);
   const detail::BackgroundSizes sizes = detail::background_sizes(g, level, fall_path);
+  const detail::WingSurfaceSpacing spacing = detail::wing_surface_spacing(level);
   // Region to keep far from the far field: the wing, and the fall path when refined.
   detail::Box core{{0, 0, -0.1 * g.wing.root_chord_m},
                    {std::max(g.wing.root_chord_m, g.wing.tip_leading_edge_x_m + g.wing.tip_chord_m),
@@ -151,9 +154,11 @@ mesh::Mesh background_grid(const ReferenceGeometry& g, MeshLevel level, bool fal
     layered.wall = faces.body;
     layered.symmetry = faces.symmetry;
     layered.outer = faces.outer;
+    if (g.boundary_layer) detail::set_structured_wing_surface(faces.body, g.wing, spacing);
   });
   if (g.boundary_layer)
-    return mesh_layered(session, *g.boundary_layer, layered, sizes, context, msh_out);
+    return mesh_layered(session, *g.boundary_layer, layered, sizes, spacing.fan_length_m, context,
+                        msh_out);
   return mesh_model(*session, context, msh_out);
 }
 
@@ -206,7 +211,7 @@ mesh::Mesh store_grid(const ReferenceGeometry& g, MeshLevel level, bool alone,
     layered.outer = faces.outer;
   });
   if (g.boundary_layer)
-    return mesh_layered(session, *g.boundary_layer, layered, sizes, context, msh_out);
+    return mesh_layered(session, *g.boundary_layer, layered, sizes, 0.0, context, msh_out);
   return mesh_model(*session, context, msh_out);
 }
 

@@ -20,7 +20,7 @@
 namespace mtsflow::geometry {
 
 /// Bump when a generator changes what it produces (part of every cache key).
-inline constexpr int grid_generator_version = 3;
+inline constexpr int grid_generator_version = 4;
 
 /// Multiplier of every target edge length: coarse 0.88, medium 0.40, fine 0.21.
 double level_size_factor(MeshLevel level);

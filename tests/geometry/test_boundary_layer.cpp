@@ -14,6 +14,8 @@
 #include "engine/mesh/quality.hpp"
 #include "engine/mesh/topology.hpp"
 #include "geometry_test_support.hpp"
+#include "io/geometry/grid_detail.hpp"
+#include "io/geometry/shapes.hpp"
 
 namespace mtsflow::geometry {
 namespace {
@@ -48,12 +50,8 @@ Index faces_on(const mesh::Mesh& m, std::string_view marker, std::size_t size) {
   return n;
 }
 
-// Prisms whose bottom triangle is a face of `marker`: the first layer. Returns the heights of
-// its vertical edges; `collapsed` counts the wall triangles without a prism (a point pinned on a
-// sharp edge: pyramids and tetrahedra over them).
-std::vector<double> first_layer_heights(const mesh::Mesh& m, std::string_view marker,
-                                        Index& collapsed) {
-  collapsed = 0;
+// Every prism by its bottom triangle (sorted point ids).
+std::map<std::array<Index, 3>, Index> prisms_by_bottom(const mesh::Mesh& m) {
   std::map<std::array<Index, 3>, Index> bottom;
   for (Index c = 0; c < m.cell_count(); ++c) {
     if (m.cell_type(c) != mesh::CellType::prism) continue;
@@ -62,6 +60,16 @@ std::vector<double> first_layer_heights(const mesh::Mesh& m, std::string_view ma
     std::sort(key.begin(), key.end());
     bottom[key] = c;
   }
+  return bottom;
+}
+
+// Prisms whose bottom triangle is a face of `marker`: the first layer. Returns the heights of
+// its vertical edges; `collapsed` counts the wall triangles without a prism (a point pinned on a
+// sharp edge: pyramids and tetrahedra over them).
+std::vector<double> first_layer_heights(const mesh::Mesh& m, std::string_view marker,
+                                        Index& collapsed) {
+  collapsed = 0;
+  const auto bottom = prisms_by_bottom(m);
   std::vector<double> heights;
   const Index id = m.find_marker(marker);
   for (Index f = 0; f < m.boundary_face_count(); ++f) {
@@ -80,9 +88,23 @@ std::vector<double> first_layer_heights(const mesh::Mesh& m, std::string_view ma
   return heights;
 }
 
-// min_prism_jacobian: the bound on the smallest prism corner scaled Jacobian.
+// The sine of the angle between a prism's base triangle and its three marching edges, smallest of
+// the three: 1 for a right prism, 0 for a flat one. Unlike the corner scaled Jacobian it does not
+// fall with the base triangle's own anisotropy (the structured wing surface has 0.2 mm x 35 mm
+// triangles round the leading edge, whose corner Jacobians are sin 0.3 deg).
+double ray_incidence(const std::array<Vec3, 6>& x) {
+  const Vec3 n = cross(x[1] - x[0], x[2] - x[0]);
+  double s = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 r = x[k + 3] - x[k];
+    s = std::min(s, dot(n, r) / (norm(n) * norm(r)));  // Gmsh order: n points to the top
+  }
+  return s;
+}
+
+// min_incidence: the bound on the smallest ray_incidence of the prisms.
 void expect_layered_grid(const mesh::Mesh& m, std::string_view wall,
-                         const std::vector<std::string>& markers, double min_prism_jacobian) {
+                         const std::vector<std::string>& markers, double min_incidence) {
   const BoundaryLayerSpec bl = *layered_geometry().boundary_layer;
   ASSERT_EQ(m.marker_count(), static_cast<Index>(markers.size()));
   for (const auto& name : markers) EXPECT_GE(m.find_marker(name), 0) << name;
@@ -103,15 +125,17 @@ void expect_layered_grid(const mesh::Mesh& m, std::string_view wall,
   const mesh::QualityReport q = mesh::summarize_quality(m, mesh::compute_cell_quality(m));
   EXPECT_NO_THROW(mesh::require_no_inverted(q, std::string(wall)));
   EXPECT_GT(q.min_volume, 0.0);
-  double min_jacobian = INFINITY;
+  double min_jacobian = INFINITY, min_ray = INFINITY;
   std::array<Vec3, 6> x;
   for (Index c = 0; c < m.cell_count(); ++c) {
     if (m.cell_type(c) != mesh::CellType::prism) continue;
     const auto v = m.cell(c);
     for (int k = 0; k < 6; ++k) x[k] = m.point(v[k]);
     min_jacobian = std::min(min_jacobian, mesh::prism_min_scaled_jacobian(x));
+    min_ray = std::min(min_ray, ray_incidence(x));
   }
-  EXPECT_GT(min_jacobian, min_prism_jacobian);
+  EXPECT_GT(min_jacobian, 0.0);
+  EXPECT_GT(min_ray, min_incidence);
 
   // The first layer is first_cell_height_m high wherever the stack was not thinned below
   // layers * first_cell_height_m (h1 is kept while the growth rate is lowered), nowhere higher.
@@ -134,9 +158,10 @@ void expect_layered_grid(const mesh::Mesh& m, std::string_view wall,
             << counts[static_cast<int>(mesh::CellType::pyramid)] << " pyramids, "
             << counts[static_cast<int>(mesh::CellType::tet)] << " tets, h1 "
             << bl.first_cell_height_m << " m, g " << bl.growth << ", " << exact << "/" << h.size()
-            << " first heights exact, min scaled Jacobian " << min_jacobian << ", max skewness "
-            << q.max_skewness << ", max aspect ratio " << q.max_aspect_ratio << ", min volume "
-            << q.min_volume << " m^3\n";
+            << " first heights exact, min scaled Jacobian " << min_jacobian
+            << ", min ray incidence " << min_ray << ", max skewness " << q.max_skewness
+            << ", max aspect ratio " << q.max_aspect_ratio << ", min volume " << q.min_volume
+            << " m^3\n";
 }
 
 TEST(BoundaryLayerGrid, ReferenceLayersForYPlusOne) {
@@ -155,10 +180,11 @@ TEST(BoundaryLayerGrid, ReferenceLayersForYPlusOne) {
 
 TEST(BoundaryLayerGrid, WingAlonePrismsOnTheWingTetrahedraOutside) {
   const mesh::Mesh& m = layered_grid(GridKind::wing_alone);
-  // No prism is flat: one marching direction at the closed trailing edge gave 0.0175 (the sine
-  // of the half wedge angle, 2.9 deg); with the sharp edges pinned (trailing edge, the coarse
-  // leading edge, the tip's edges) the smallest is 0.547 (8 523 prisms were below 0.2).
-  expect_layered_grid(m, "wing", {"wing", "symmetry", "farfield"}, 0.4);
+  // No prism is flat: one marching direction at the closed trailing edge saw its triangles at
+  // the half wedge angle (sin 2.9 deg = 0.05); with the sharp edges pinned (the trailing edge,
+  // the tip's edges) and the leading edge resolved by the structured surface, every ray sees
+  // its triangles at 42 deg or more (0.675, near the tip's leading-edge corner).
+  expect_layered_grid(m, "wing", {"wing", "symmetry", "farfield"}, 0.6);
   // The prisms' side faces at the root lie in the symmetry plane, with the triangles there.
   const BoundaryLayerSpec bl = *layered_geometry().boundary_layer;
   const Index quads = faces_on(m, "symmetry", 4);
@@ -174,6 +200,62 @@ TEST(BoundaryLayerGrid, WingAlonePrismsOnTheWingTetrahedraOutside) {
   EXPECT_EQ(faces_on(m, "farfield", 4), 0);
 }
 
+// The structured surface under the layers: the chordwise progression from the leading edge
+// resolves the nose (no wall point pinned there), pinned points only at the trailing edge and the
+// tip's edges.
+TEST(BoundaryLayerGrid, WingSurfaceIsStructuredWithTheLeadingEdgeResolved) {
+  const mesh::Mesh& m = layered_grid(GridKind::wing_alone);
+  const WingSpec wing{};
+  const detail::WingSurfaceSpacing spacing = detail::wing_surface_spacing(MeshLevel::coarse);
+  // Root section: the wall points in y = 0 in chordwise order on the upper side.
+  std::vector<double> upper;
+  Index collapsed_elsewhere = 0;
+  const auto has_prism = prisms_by_bottom(m);
+  const Index id = m.find_marker("wing");
+  std::set<Index> root_upper;
+  for (Index f = 0; f < m.boundary_face_count(); ++f) {
+    if (m.boundary_face_marker(f) != id) continue;
+    const auto fv = m.boundary_face(f);
+    Vec3 centre{};
+    for (Index v : fv) {
+      centre = centre + (1.0 / 3.0) * m.point(v);
+      if (std::abs(m.point(v).y) < 1e-12 && m.point(v).z >= 0.0) root_upper.insert(v);
+    }
+    std::array<Index, 3> key{fv[0], fv[1], fv[2]};
+    std::sort(key.begin(), key.end());
+    const double x_over_c =
+        (centre.x - wing_leading_edge_x_m(wing, centre.y)) / wing_chord_m(wing, centre.y);
+    const bool tip = centre.y > wing.semi_span_m - 0.05;
+    if (!has_prism.count(key) && x_over_c < 0.9 && !tip) ++collapsed_elsewhere;
+  }
+  EXPECT_EQ(collapsed_elsewhere, 0) << "wall triangles pinned away from the trailing edge and tip";
+  for (Index v : root_upper) upper.push_back(m.point(v).x);
+  std::sort(upper.begin(), upper.end());
+  ASSERT_GT(upper.size(), 20u);
+  // The first spacing is an arc length; the chord-wise x step at the nose is shorter.
+  const double first = spacing.leading_edge_over_c * wing.root_chord_m;
+  EXPECT_GT(upper[1] - upper[0], 0.1 * first);
+  EXPECT_LT(upper[1] - upper[0], first);
+  EXPECT_LT(upper.back() - upper[upper.size() - 2],
+            2.0 * spacing.trailing_edge_over_c * wing.root_chord_m);
+}
+
+// progression(): the count and ratio of a geometric progression filling a curve.
+TEST(BoundaryLayerGrid, ProgressionFillsTheCurveFromTheFirstSpacing) {
+  for (const auto& [length, h0, h1] :
+       {std::array<double, 3>{0.2235, 2.2e-4, 0.022}, {0.335, 3.2e-3, 0.022}, {1.0, 0.1, 0.1}}) {
+    const detail::Progression p = detail::progression(length, h0, h1);
+    double sum = 0.0, h = h0;
+    for (int k = 0; k < p.intervals; ++k, h *= p.ratio) sum += h;
+    EXPECT_NEAR(sum, length, 1e-12 * length);
+    const double last = h0 * std::pow(p.ratio, p.intervals - 1);
+    EXPECT_GT(last, h1 / p.ratio / 1.2);
+    EXPECT_LT(last, h1 * p.ratio * 1.2);
+  }
+  EXPECT_EQ(detail::progression(1.0, 0.1, 0.1).intervals, 10);
+  EXPECT_THROW(detail::progression(0.01, 0.02, 0.005), RunError);
+}
+
 TEST(BoundaryLayerGrid, GenerationIsDeterministicAndTheCacheRoundTrips) {
   const mesh::Mesh& cached = layered_grid(GridKind::wing_alone);  // read back from the .msh
   mesh::Mesh fresh = generate_grid(GridKind::wing_alone, layered_geometry(), MeshLevel::coarse);
@@ -187,8 +269,9 @@ TEST(BoundaryLayerGrid, GenerationIsDeterministicAndTheCacheRoundTrips) {
 }
 
 TEST(BoundaryLayerGrid, StorePrismsOnTheStore) {
-  // Its flattest prisms (0.0081) are at the ogive's tip, a point (only edges are pinned).
-  expect_layered_grid(layered_grid(GridKind::store), "store", {"store", "overset"}, 0.0);
+  // Its flattest prisms (ray incidence 0.155, corner Jacobian 0.0081) are at the ogive's tip,
+  // a point (only edges are pinned).
+  expect_layered_grid(layered_grid(GridKind::store), "store", {"store", "overset"}, 0.1);
 }
 
 TEST(BoundaryLayerGrid, LayersAreInTheCacheKeyAndOffByDefault) {

@@ -381,6 +381,42 @@ TEST(PrismLayer, SymmetryPlaneKeepsTheDirectionsInThePlane) {
   }
 }
 
+// A thin cylinder (radius 1 cm, 60 wall edges of 1 mm round it, 5 cm along it), like a leading
+// edge resolved by short chordwise edges: the plain turning limit keeps the stack near the
+// radius (top edges at most twice the wall edges); fan_length_m lets the directions fan out to
+// the full stack, with the prisms still positive and the rays radial.
+TEST(PrismLayer, FanLengthLetsTheLayersOpenRoundASmallRadius) {
+  const double r = 0.01;
+  const int around = 60;
+  Surface s;
+  add_grid(
+      s, around, 4,
+      [&](int i, int j) {
+        const double a = 2.0 * std::numbers::pi * i / around;
+        return Vec3{r * std::cos(a), 0.05 * j, r * std::sin(a)};
+      },
+      true, true);
+  PrismLayerSpec spec;
+  spec.first_height_m = 1e-3;
+  spec.growth = 1.2;
+  spec.layers = 10;
+  const double full = stack_thickness(1e-3, 1.2, 10);  // 26 mm, 2.6 radii
+  const PrismLayers plain = extrude_prism_layers(s.points, s.triangles, spec);
+  expect_valid(s, plain);
+  // Wall edge 2 r sin(3 deg), direction change 2 sin(3 deg): T <= r.
+  for (double t : plain.thickness) EXPECT_LE(t, r * (1.0 + 1e-12));
+  spec.fan_length_m = 0.02;  // T <= 0.02 / 0.105 = 0.19 m: the full stack
+  const PrismLayers fanned = extrude_prism_layers(s.points, s.triangles, spec);
+  expect_valid(s, fanned);
+  for (Index v = 0; v < static_cast<Index>(s.points.size()); ++v) {
+    EXPECT_NEAR(fanned.thickness[v], full, 1e-12 * full) << v;
+    const Vec3 radial{s.points[v].x / r, 0.0, s.points[v].z / r};
+    EXPECT_GT(dot(fanned.direction[v], radial), 1.0 - 1e-6) << v;
+  }
+  spec.fan_length_m = -1.0;
+  EXPECT_THROW(extrude_prism_layers(s.points, s.triangles, spec), InputError);
+}
+
 TEST(PrismLayer, LayerHeightsBelowTheFullStack) {
   const double full = stack_thickness(1e-3, 1.2, 10);
   const auto h = layer_heights(full, 1e-3, 1.2, 10);
