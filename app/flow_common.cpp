@@ -167,6 +167,15 @@ void add_turbulence_fields(FlowFields& f, const flow::FlowSolver& solver) {
     f.eddy_viscosity_ratio[v] = solver.eddy_viscosity()[v] / in.viscosity[v];
 }
 
+void add_solver_fields(FlowFields& f, const flow::FlowSolver& solver,
+                       std::span<const double> dual_volume) {
+  add_turbulence_fields(f, solver);
+  for (const flow::State5& phi : solver.limiter_factors())
+    f.limiter.insert(f.limiter.end(), phi.begin(), phi.end());
+  for (std::size_t v = 0; v < dual_volume.size(); ++v)
+    f.residual.push_back(solver.residual()[v][0] / dual_volume[v]);
+}
+
 FlowFields flow_fields(const flow::Gas& gas, std::span<const flow::State5> w, double p_inf,
                        double q_inf) {
   FlowFields f;

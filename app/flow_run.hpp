@@ -73,6 +73,9 @@ void set_wall_distance(const io::Case& c, const PreparedGrid& g, const flow::Flo
                        flow::FlowSolver& solver);
 /// Turbulent models: nu~ and mu_t / mu into the fields; nothing otherwise.
 void add_turbulence_fields(FlowFields& f, const flow::FlowSolver& solver);
+/// The turbulence fields, the limiter factors and the density residual per unit volume.
+void add_solver_fields(FlowFields& f, const flow::FlowSolver& solver,
+                       std::span<const double> dual_volume);
 /// Solver options from [flow] (the CFL is the ramp's start).
 flow::SolverOptions solver_options(const io::FlowSpec& f);
 /// True when the limiter is to be frozen at some drop: second order with a limiter and a

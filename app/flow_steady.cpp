@@ -88,8 +88,15 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
     history.close();
     const FlowFields f = flow_fields(gas, last_good, inf.p, q_inf);
     io::write_vtu(out / "last_good.vtu", g.grid.mesh, f.point_fields());
-    throw RunError(fmt::format("{} (iteration {}); the last good state (iteration {}) is in {}",
-                               e.what(), it, (it / 50) * 50, (out / "last_good.vtu").string()));
+    // The state the failure left (non-finite values included) with the turbulence model's
+    // fields, the limiter and the residual of the failing iteration: where it went wrong.
+    FlowFields failed = flow_fields(gas, solver.primitive(), inf.p, q_inf);
+    add_solver_fields(failed, solver, g.dual.volume);
+    io::write_vtu(out / "failed.vtu", g.grid.mesh, failed.point_fields());
+    throw RunError(fmt::format(
+        "{} (iteration {}); the last good state (iteration {}) is in {}, the failed one in {}",
+        e.what(), it, (it / 50) * 50, (out / "last_good.vtu").string(),
+        (out / "failed.vtu").string()));
   }
   it = std::min(it, spec.max_iterations);
   progress.finish();
@@ -100,11 +107,7 @@ int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
   solver.refresh_viscous();
   FlowFields f = flow_fields(gas, solver.primitive(), inf.p, q_inf);
   add_skin_friction(f, solver, q_inf);
-  add_turbulence_fields(f, solver);
-  for (const flow::State5& phi : solver.limiter_factors())
-    f.limiter.insert(f.limiter.end(), phi.begin(), phi.end());
-  for (std::size_t v = 0; v < f.density.size(); ++v)
-    f.residual.push_back(solver.residual()[v][0] / g.dual.volume[v]);
+  add_solver_fields(f, solver, g.dual.volume);
   io::write_vtu(out / "solution.vtu", g.grid.mesh, f.point_fields());
   write_wall_surfaces(g, geometry, f, out, "");
   io::CheckpointData data;

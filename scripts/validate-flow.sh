@@ -147,6 +147,8 @@ PY
       awk -F, 'NR > 1 && (NR - 1) % 100 == 0 {
         printf "iteration %5d  drop %.2f orders  CL %.5f  CD %.6f\n", $1, $4, $6, $7 }' \
         "$out/rans-wing/history.csv"
+      $python "$root/tools/wing_sections.py" "$out/rans-wing/surface_wing.vtp" \
+        --plot "$out/rans-wing-sections.png"
       ;;
     *)
       echo "unknown task '$task' (expected steady, steady-fine, fluxes, pitching-order," \

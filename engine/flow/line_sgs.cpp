@@ -1,5 +1,7 @@
 #include "engine/flow/line_sgs.hpp"
 
+#include "engine/flow/sgs_right_side.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -45,25 +47,11 @@ void for_entities(std::span<const Index> entities, const Body& body) {
 template <bool Viscous>
 State5 right_side(const Gas& gas, const FlowGeometry& g, const LineSgsInput& in,
                   std::span<const State5> du, Index v, Index before, Index after) {
-  const mesh::VertexGraph& graph = g.graph;
-  State5 b;
-  for (std::size_t q = 0; q < 5; ++q) b[q] = -in.residual[at(v)][q];
-  for (std::int64_t k = graph.begin(v); k < graph.end(v); ++k) {
-    const auto s = at(k);
-    const Index j = graph.neighbour[s];
-    if (j == before || j == after) continue;
-    const auto e = at(graph.edge[s]);
-    const Vec3 area = static_cast<double>(graph.sign[s]) * g.dual->edge_area[e];
-    const double speed = g.moving() ? graph.sign[s] * g.edge_face_speed[e] : 0.0;
-    const State5 a =
-        split_flux_increment(gas, prim_from_array(in.w[at(j)]), in.terms[at(j)].sound_speed,
-                             in.terms[at(j)].enthalpy, area, speed, du[at(j)], -1.0, in.omega);
-    for (std::size_t q = 0; q < 5; ++q) b[q] -= a[q];
-    if constexpr (Viscous)
-      for (std::size_t q = 0; q < 5; ++q) b[q] += in.edge_viscous[e] * du[at(j)][q];
-  }
-  if (g.no_slip[at(v)]) b[1] = b[2] = b[3] = 0.0;
-  return b;
+  return detail::sgs_right_side<Viscous>(gas, g, in.w, in.terms, in.residual, in.omega,
+                                         in.edge_viscous, du, at(v), [&](std::size_t j) {
+                                           const auto ij = static_cast<Index>(j);
+                                           return ij != before && ij != after;
+                                         });
 }
 
 /// Solves entity e exactly with its neighbours' latest du.

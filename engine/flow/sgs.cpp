@@ -1,5 +1,7 @@
 #include "engine/flow/sgs.hpp"
 
+#include "engine/flow/sgs_right_side.hpp"
+
 #include <tbb/parallel_for.h>
 
 namespace mtsflow::flow {
@@ -99,27 +101,11 @@ void assemble(const Gas& gas, const FlowGeometry& g, const SgsDiagonalInput& in,
 template <bool LowerOnly, bool Viscous>
 State5 right_side(const Gas& gas, const FlowGeometry& g, const SgsInput& in,
                   std::span<const State5> du, std::size_t v) {
-  const mesh::VertexGraph& graph = g.graph;
   const auto& colour = g.vertex_colours.colour;
   const std::uint16_t cv = colour[v];
-  State5 b;
-  for (std::size_t q = 0; q < 5; ++q) b[q] = -in.residual[v][q];
-  for (std::int64_t k = graph.begin(static_cast<Index>(v)); k < graph.end(static_cast<Index>(v));
-       ++k) {
-    const auto s = static_cast<std::size_t>(k);
-    const auto j = static_cast<std::size_t>(graph.neighbour[s]);
-    if (LowerOnly && colour[j] > cv) continue;
-    const auto e = static_cast<std::size_t>(graph.edge[s]);
-    const Vec3 area = static_cast<double>(graph.sign[s]) * g.dual->edge_area[e];
-    const double speed = g.moving() ? graph.sign[s] * g.edge_face_speed[e] : 0.0;
-    const State5 a = split_flux_increment(gas, prim_from_array(in.w[j]), in.terms[j].sound_speed,
-                                          in.terms[j].enthalpy, area, speed, du[j], -1.0, in.omega);
-    for (std::size_t q = 0; q < 5; ++q) b[q] -= a[q];
-    if constexpr (Viscous)
-      for (std::size_t q = 0; q < 5; ++q) b[q] += in.edge_viscous[e] * du[j][q];
-  }
-  if (g.no_slip[v]) b[1] = b[2] = b[3] = 0.0;
-  return b;
+  return detail::sgs_right_side<Viscous>(
+      gas, g, in.w, in.terms, in.residual, in.omega, in.edge_viscous, du, v,
+      [&](std::size_t j) { return !LowerOnly || colour[j] <= cv; });
 }
 
 }  // namespace

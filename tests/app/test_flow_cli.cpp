@@ -131,23 +131,18 @@ TEST(FlowCli, SteadySphereConvergesAndWritesItsOutputs) {
 /// A viscous steady case over a no-slip floor: a 1 m x 0.25 m x 0.5 m prism box (12 x 2 x 10
 /// cells), the floor zmin a no-slip wall, the sides symmetry planes, the rest far field; Mach 0.5
 /// at the Reynolds number `reynolds` on 1 m; SGS (4 sweeps) at CFL 200, to 3 orders.
+/// A steady case named `name` on one structured box grid "box" from the origin to `max_m`
+/// ("[x, y, z]") with `cells`, up to its [flow] table header.
+std::string box_case_head(const std::string& name, const std::string& element,
+                          const std::string& max_m, const std::string& cells) {
+  return "[case]\nname = \"" + name + "\"\n[time]\nstep_s = 1.0\nsteps = 1\n[[grid]]\nname = " +
+         "\"box\"\n[grid.mesh]\nsource = \"structured_box\"\nelement = \"" + element +
+         "\"\nmin_m = [0.0, 0.0, 0.0]\nmax_m = " + max_m + "\ncells = " + cells + "\n[flow]\n";
+}
+
 std::string floor_case(const std::string& model, double reynolds, int max_iterations,
                        const std::string& extra_flow_keys = "") {
-  return R"([case]
-name = "floor"
-[time]
-step_s = 1.0
-steps = 1
-[[grid]]
-name = "box"
-[grid.mesh]
-source = "structured_box"
-element = "prism"
-min_m = [0.0, 0.0, 0.0]
-max_m = [1.0, 0.25, 0.5]
-cells = [12, 2, 10]
-[flow]
-mach = 0.5
+  return box_case_head("floor", "prism", "[1.0, 0.25, 0.5]", "[12, 2, 10]") + R"(mach = 0.5
 model = ")" +
          model +
          R"("
@@ -257,6 +252,40 @@ TEST(FlowCli, SstRunWritesItsTurbulenceFields) {
   ASSERT_NE(at, std::string::npos);
   const double max_ratio = value_after(vtu.substr(at), "RangeMax=\"");
   EXPECT_GT(max_ratio, 20.0) << vtu.substr(at, 200);
+}
+
+TEST(FlowCli, AFailedSteadyRunKeepsItsHistoryAndWritesTheLastGoodAndTheFailedStates) {
+  // A Mach 8 stream into a slip wall, second order without a limiter at CFL 1000: the reflected
+  // shock's overshoots make the pressure negative within a few iterations. Exit code 2 naming
+  // the vertex; the history so far, the last good state and the failed one (with the limiter
+  // and the residual, where the failure is looked for) stay on disk.
+  const fs::path dir = scratch("flow_failure");
+  std::ofstream(dir / "case.toml")
+      << box_case_head("wall", "tet", "[1.0, 0.5, 0.5]", "[8, 4, 4]") << R"(mach = 8.0
+second_order = true
+limiter = "none"
+implicit = "sgs"
+cfl = 1000.0
+max_iterations = 300
+reference_area_m2 = 0.25
+)" + box_boundaries({{"xmax", "slip_wall"}});
+  const fs::path out = dir / "out";
+  const auto r =
+      mtsflow("--threads 1 --output " + out.string() + " run " + (dir / "case.toml").string());
+  ASSERT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("non-physical flow state at vertex"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("last_good.vtu"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failed.vtu"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(out / "last_good.vtu"));
+  ASSERT_TRUE(fs::exists(out / "failed.vtu"));
+  std::ifstream in(out / "failed.vtu");
+  const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vtu.find("Name=\"limiter\""), std::string::npos);
+  EXPECT_NE(vtu.find("Name=\"residual_density\""), std::string::npos);
+  std::ifstream history(out / "history.csv");
+  int rows = 0;
+  for (std::string line; std::getline(history, line);) ++rows;
+  EXPECT_GE(rows, 2) << "the header and the iterations before the failure";
 }
 
 TEST(FlowCli, EveryMarkerNeedsABoundaryKind) {
