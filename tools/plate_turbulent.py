@@ -182,10 +182,10 @@ def main():
     for lo, hi in [(0.0, 0.01), (0.01, 0.1), (0.1, 1.0), (1.0, 1.9), (1.9, 2.0 + 1e-9)]:
         m = (xs >= lo) & (xs < hi)
         ours = float((cfs[m] * length[m]).sum() / plate_length)
-        ref = (float((np.interp(xs[m], ref_x, ref_cf) * length[m]).sum() / plate_length)
-               if lo >= 0.01 else float('nan'))
+        cfl3d = (float((np.interp(xs[m], ref_x, ref_cf) * length[m]).sum() / plate_length)
+                 if lo >= 0.01 else float('nan'))
         print('  %.2f <= x < %.2f m (%2d vertices): %.6f / %.6f' % (lo, min(hi, 2.0), m.sum(),
-                                                                   ours, ref))
+                                                                   ours, cfl3d))
 
     if a.plot:
         import matplotlib

@@ -89,17 +89,23 @@ void add_sst_edge_fluxes(const SstConstants& c, const FlowGeometry& g, const Sst
   //   = (phi_j - phi_i) (e . S) / |d| + sum_c g_c . (S_c - (e . S_c) e),
   // consistent (exact for linear phi), and it sees the modes that a cell's averaged gradient
   // does not (a hexahedron's hourglass modes).
+  // The correction may not reverse the two-point part's sign: no edge's diffusion runs against
+  // its own difference (docs/theory/turbulence.md 6.1; it binds where a cell gradient is swamped
+  // by a wall value of omega, as next to a sharp trailing edge).
   const mesh::EdgeCellPieces& pieces = d.cell_pieces;
   const auto cell_based = [&](std::size_t e, double phi_i, double phi_j,
                               std::span<const Vec3> cell_grad, const Vec3& unit,
                               double inverse_length) {
-    double sum = (phi_j - phi_i) * inverse_length * dot(unit, d.edge_area[e]);
+    const double orthogonal = (phi_j - phi_i) * inverse_length * dot(unit, d.edge_area[e]);
+    double correction = 0.0;
     for (auto p = pieces.edge_first[e]; p < pieces.edge_first[e + 1]; ++p) {
       const auto at = static_cast<std::size_t>(p);
       const Vec3& s = pieces.area[at];
-      sum += dot(cell_grad[static_cast<std::size_t>(pieces.cell[at])], s - dot(unit, s) * unit);
+      correction +=
+          dot(cell_grad[static_cast<std::size_t>(pieces.cell[at])], s - dot(unit, s) * unit);
     }
-    return sum;
+    const double sum = orthogonal + correction;
+    return orthogonal >= 0.0 ? std::max(sum, 0.0) : std::min(sum, 0.0);
   };
   // The edge loop, with the diffusion discretisation chosen once: normal_gradients(e, i, j,
   // unit, inverse_length) returns the face's normal-gradient sums of k and omega.

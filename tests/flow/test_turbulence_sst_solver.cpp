@@ -182,6 +182,78 @@ TEST(SstResidual, ElementBasedDiffusionIsTheLaplacianOnStretchedSplitQuadrilater
             << ", edge-based " << edge.front() << " of the exact value\n";
 }
 
+TEST(SstResidual, ElementBasedDiffusionLetsNoLocalMinimumLoseOmega) {
+  // A perturbed hexahedral box at rest (no convection). Around each chosen interior vertex v,
+  // omega is C on v's edge neighbours and C - 1 at v, a strict local minimum, while the other
+  // corners of v's cells (not its neighbours) carry C +- 1e4: the cells' gradients, and with
+  // them the tangential corrections of v's faces, are swamped by values the edge differences
+  // do not see, as the cells at a sharp trailing edge are by the wall value of omega. Each
+  // edge's diffusion keeps the sign of its own difference, so v only receives (R_v <= 0).
+  // Without that clamp 22 of these 45 minima lose omega (R_v > 0).
+  const auto box =
+      make_box(BoundaryKind::symmetry, BoundaryKind::symmetry, 8, mesh::BoxPattern::hex, true);
+  const mesh::MedianDual& dual = box->dual;
+  const mesh::Mesh& m = box->mesh;
+  const std::size_t n = dual.volume.size(), edges = dual.edges.size();
+  Fields f(n, Prim{1.2, Vec3{}, 1e5});
+  std::fill(f.eddy.begin(), f.eddy.end(), 0.0);
+  constexpr double c0 = 1e6;
+  std::vector<double> k(n, 1.0), omega(n, c0);
+  std::vector<std::uint8_t> boundary(n, 0), used(n, 0);
+  for (const mesh::BoundaryMetrics& b : dual.boundary)
+    for (mesh::Index v : b.vertices) boundary[static_cast<std::size_t>(v)] = 1;
+  const mesh::VertexGraph& graph = box->geometry.graph;
+  std::vector<std::size_t> minima;
+  std::uint32_t seed = 7;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (boundary[v] || used[v]) continue;
+    // v, its neighbours and its cells' other corners must all be unclaimed.
+    std::vector<std::size_t> ring, far;
+    for (auto s = graph.begin(static_cast<mesh::Index>(v));
+         s < graph.end(static_cast<mesh::Index>(v)); ++s)
+      ring.push_back(static_cast<std::size_t>(graph.neighbour[static_cast<std::size_t>(s)]));
+    for (mesh::Index c = 0; c < m.cell_count(); ++c) {
+      const auto cv = m.cell(c);
+      if (std::find(cv.begin(), cv.end(), static_cast<mesh::Index>(v)) == cv.end()) continue;
+      for (mesh::Index u : cv) {
+        const auto uu = static_cast<std::size_t>(u);
+        if (uu != v && std::find(ring.begin(), ring.end(), uu) == ring.end()) far.push_back(uu);
+      }
+    }
+    bool free = true;
+    for (std::size_t u : ring) free = free && !used[u];
+    for (std::size_t u : far) free = free && !used[u];
+    if (!free) continue;
+    used[v] = 1;
+    for (std::size_t u : ring) used[u] = 1;
+    omega[v] = c0 - 1.0;
+    for (std::size_t u : far) {
+      used[u] = 1;
+      seed = seed * 1664525u + 1013904223u;
+      omega[u] = c0 + ((seed >> 16) % 2 == 0 ? 1e4 : -1e4);
+    }
+    minima.push_back(v);
+  }
+  std::vector<Vec3> grad(n);
+  std::vector<Vec3> cell_grad_k(static_cast<std::size_t>(m.cell_count())),
+      cell_grad_omega(cell_grad_k.size());
+  mesh::cell_gradients(dual.cell_pieces, k, cell_grad_k);
+  mesh::cell_gradients(dual.cell_pieces, omega, cell_grad_omega);
+  Outputs o(n, edges);
+  const SstResidualOutput out{o.mass, {o.rk, o.dk, o.ok, o.jk}, {o.rw, o.dw, o.ow, o.jw}};
+  add_sst_edge_fluxes(SstConstants{}, box->geometry,
+                      {f.w, f.grad, f.mu, k, omega, grad, grad, f.d, f.f1, f.eddy,
+                       SstFreestream{1.0, c0}, cell_grad_k, cell_grad_omega},
+                      out);
+  ASSERT_GE(minima.size(), 3u);
+  int losing = 0;
+  for (std::size_t v : minima) {
+    EXPECT_LE(o.rw[v], 0.0) << "minimum at vertex " << v;
+    if (o.rw[v] > 0.0) ++losing;
+  }
+  std::cout << minima.size() << " minima, " << losing << " losing omega\n";
+}
+
 /// The largest relative error of k and omega against the free-stream decay on the box with n
 /// cells across, after the steady iterations.
 std::pair<double, double> decay_error(int cells) {

@@ -70,8 +70,8 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_EQ(sst.grids[0].mesh.flat_plate.cells_y, sa.grids[0].mesh.flat_plate.cells_y);
   EXPECT_EQ(sst.grids[0].mesh.flat_plate.first_cell_height_m,
             sa.grids[0].mesh.flat_plate.first_cell_height_m);
-  for (const char* name :
-       {"case.toml", "case-alpha0.toml", "case-hex.toml", "case-hex-alpha0.toml"})
+  for (const char* name : {"case.toml", "case-alpha0.toml", "case-hex.toml", "case-hex-alpha0.toml",
+                           "case-hex-alpha0-sst.toml"})
     EXPECT_NO_THROW(load_case(source_dir + "/cases/tmr-naca0012/" + name)) << name;
   const Case hex = load_case(source_dir + "/cases/tmr-naca0012/case-hex.toml");
   EXPECT_TRUE(hex.grids[0].mesh.airfoil.hexahedra);
@@ -86,6 +86,14 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_EQ(hex0.flow->venkat_k, 0.0);
   EXPECT_DOUBLE_EQ(hex0.flow->venkat_range_fraction, 0.01);
   EXPECT_EQ(hex0.flow->limiter_freeze_orders, 0.0);
+  // SST at alpha 0: the same case with the TMR's SST free stream.
+  const Case sst0 = load_case(source_dir + "/cases/tmr-naca0012/case-hex-alpha0-sst.toml");
+  EXPECT_EQ(sst0.flow->model, "sst");
+  EXPECT_DOUBLE_EQ(sst0.flow->turbulence_intensity, 5.164e-4);
+  EXPECT_DOUBLE_EQ(sst0.flow->eddy_viscosity_ratio, 0.009);
+  EXPECT_EQ(sst0.flow->implicit, hex0.flow->implicit);
+  EXPECT_EQ(sst0.flow->venkat_k, hex0.flow->venkat_k);
+  EXPECT_EQ(sst0.flow->cfl, hex0.flow->cfl);
 }
 
 // The RANS wing: the Euler case's conditions at the reference Reynolds number with prism layers,
