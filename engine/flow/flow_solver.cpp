@@ -2,7 +2,6 @@
 
 #include <fmt/core.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -343,18 +342,14 @@ void FlowSolver::find_span_pairs() {
 }
 
 void FlowSolver::primitives() {
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
-  const std::size_t bad = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, u_.size(), grain), none,
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t first) {
-        for (std::size_t v = r.begin(); v != r.end(); ++v) {
-          w_[v] = to_array(to_prim(gas_, cons_from_array(u_[v])));
-          if (!physical(w_[v])) first = std::min(first, v);
-        }
-        return first;
+  const std::size_t bad = first_failing_vertex(
+      u_.size(),
+      [&](std::size_t v) {
+        w_[v] = to_array(to_prim(gas_, cons_from_array(u_[v])));
+        return physical(w_[v]);
       },
-      [](std::size_t a, std::size_t b) { return std::min(a, b); });
-  if (bad != none) {
+      grain);
+  if (bad != no_vertex) {
     const Vec3& x = geometry_->points[bad];
     const State5& w = w_[bad];
     throw RunError(

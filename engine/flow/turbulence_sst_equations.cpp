@@ -6,8 +6,6 @@
 #include <stdexcept>
 
 #include <fmt/core.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include "engine/core/deterministic_sum.hpp"
 #include "engine/core/error.hpp"
@@ -167,25 +165,16 @@ void SstEquations::residual(const SstContext& ctx, std::span<double> eddy) {
   norm_omega_ = rms(residual_omega_);
 }
 
-void SstEquations::require_finite_increment(const char* name, std::span<const double> residual,
-                                            std::span<const double> rho_phi) const {
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
-  const std::size_t bad = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, delta_.size(), 2048), none,
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t first) {
-        for (std::size_t v = r.begin(); v != r.end(); ++v)
-          if (!std::isfinite(delta_[v])) first = std::min(first, v);
-        return first;
-      },
-      [](std::size_t a, std::size_t b) { return std::min(a, b); });
-  if (bad == none) return;
-  const Vec3& x = geometry_->points[bad];
+void SstEquations::throw_not_finite(const char* name, std::size_t v,
+                                    std::span<const double> residual,
+                                    std::span<const double> rho_phi) const {
+  const Vec3& x = geometry_->points[v];
   throw RunError(fmt::format(
       "SST: the {} increment is not finite at vertex {} (x = {:.6g}, {:.6g}, {:.6g} m): residual "
       "{:.6g}, implicit diagonal {:.6g}, previous value {:.6g}, k {:.6g} J/kg, omega {:.6g} 1/s, "
       "wall distance {:.6g} m",
-      name, bad, x.x, x.y, x.z, residual[bad], diagonal_[bad], rho_phi[bad], k_[bad], omega_[bad],
-      distance_[bad]));
+      name, v, x.x, x.y, x.z, residual[v], diagonal_[v], rho_phi[v], k_[v], omega_[v],
+      distance_[v]));
 }
 
 void SstEquations::update(const SstContext& ctx, std::span<double> eddy) {
@@ -197,11 +186,14 @@ void SstEquations::update(const SstContext& ctx, std::span<double> eddy) {
     sa_implicit_diagonal(g, ctx.w, ctx.time_term, coefficients, diagonal_);
     sa_implicit_solve(g, {ctx.w, residual, diagonal_, edge_mass_, diffusion, ctx.lines}, delta_,
                       sweeps_);
-    require_finite_increment(name, residual, rho_phi);
-    // Positivity: never below a tenth of the previous value.
-    for_vertices(ctx.w.size(), [&](std::size_t v) {
+    // Positivity: never below a tenth of the previous value. A non-finite increment leaves its
+    // vertex as it was and stops the run, naming the first one.
+    const std::size_t bad = first_failing_vertex(ctx.w.size(), [&](std::size_t v) {
+      if (!std::isfinite(delta_[v])) return false;
       rho_phi[v] = std::max(rho_phi[v] + delta_[v], 0.1 * rho_phi[v]);
+      return true;
     });
+    if (bad != no_vertex) throw_not_finite(name, bad, residual, rho_phi);
   };
   solve(residual_k_, edge_diffusion_k_, outflow_k_, jacobian_k_, rho_k_, "rho k");
   solve(residual_omega_, edge_diffusion_omega_, outflow_omega_, jacobian_omega_, rho_omega_,

@@ -81,9 +81,10 @@ class SstEquations {
   double wall_omega(std::size_t n, double mu_w, double rho_w) const;
 
  private:
-  /// RunError naming the first vertex whose increment delta_ is not finite, with its terms.
-  void require_finite_increment(const char* name, std::span<const double> residual,
-                                std::span<const double> rho_phi) const;
+  /// RunError naming vertex v, whose increment delta_ is not finite, with its terms.
+  [[noreturn]] void throw_not_finite(const char* name, std::size_t v,
+                                     std::span<const double> residual,
+                                     std::span<const double> rho_phi) const;
 
   void impose_wall_values(std::span<const State5> w, std::span<const double> viscosity);
 

@@ -5,9 +5,12 @@
 // so the results do not depend on the thread count or the partition.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <type_traits>
 
@@ -22,6 +25,21 @@ void for_vertices(std::size_t n, const Body& body, std::size_t grain = 2048) {
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t v = r.begin(); v != r.end(); ++v) body(v);
                     });
+}
+
+/// body(v) for v in [0, n) in parallel chunks, each returning false where v fails a check; the
+/// smallest failing v (whatever the partition), or no_vertex.
+inline constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+template <class Body>
+std::size_t first_failing_vertex(std::size_t n, const Body& body, std::size_t grain = 2048) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, grain), no_vertex,
+      [&](const tbb::blocked_range<std::size_t>& r, std::size_t first) {
+        for (std::size_t v = r.begin(); v != r.end(); ++v)
+          if (!body(v)) first = std::min(first, v);
+        return first;
+      },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
 }
 
 /// A vertex and its partner across the span of a quasi-2-D grid (FlowSolver's quasi_2d).
