@@ -7,7 +7,7 @@ target_include_directories(mtsflow_app_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtsflow_app_core
   PUBLIC mtsflow_engine mtsflow_graph mtsflow_io_case mtsflow_io_gmsh mtsflow_io_vtk
          mtsflow_io_hdf5 mtsflow_io_modes mtsflow_io_geometry mtsflow_io_rom mtsflow_structure
-         mtsflow_rigid mtsflow_rom mtsflow_flow
+         mtsflow_rigid mtsflow_rom mtsflow_flow mtsflow_coupling
          spdlog::spdlog fmt::fmt
   PRIVATE mtsflow_options)
 

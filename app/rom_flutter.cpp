@@ -11,7 +11,7 @@
 #include "app/modal.hpp"
 #include "app/rom_common.hpp"
 #include "engine/core/error.hpp"
-#include "engine/rom/flutter.hpp"
+#include "engine/coupling/flutter.hpp"
 #include "io/rom/rom_file.hpp"
 
 namespace mtsflow::app {
@@ -33,12 +33,12 @@ int rom_flutter_command(const std::filesystem::path& rom_file,
                     rom_file.string(), r.condition.mach, spec.mach));
   }
   const rom::RomStateSpace continuous = rom::continuous_state_space(r.model);
-  rom::FlutterOptions o;
+  coupling::FlutterOptions o;
   o.q_min_pa = spec.flutter.q_min_pa;
   o.q_max_pa = spec.flutter.q_max_pa;
   o.scan_points = spec.flutter.scan_points;
   const double q_train = r.condition.dynamic_pressure_pa;
-  const rom::FlutterResult f = rom::find_flutter(model, continuous, q_train, o);
+  const coupling::FlutterResult f = coupling::find_flutter(model, continuous, q_train, o);
 
   // Curves: the structural branches (the 2 n poles of largest frequency at q = 0 are not enough
   // to tell them apart as q grows), so every pole with a frequency is written, sorted by frequency.
@@ -49,7 +49,7 @@ int rom_flutter_command(const std::filesystem::path& rom_file,
     names.push_back(fmt::format("frequency_hz_{}", j + 1));
     names.push_back(fmt::format("damping_{}", j + 1));
   }
-  for (const rom::FlutterCurvePoint& point : f.curve) {
+  for (const coupling::FlutterCurvePoint& point : f.curve) {
     columns[0].push_back(point.q_pa);
     for (std::size_t j = 0; j < count; ++j) {
       const bool has = j < point.poles.size();
@@ -75,9 +75,9 @@ int rom_flutter_command(const std::filesystem::path& rom_file,
         f.q_pa, v, r.condition.density_kg_m3, f.frequency_hz, ratio, torsion);
     title = fmt::format("flutter q = {:.5g} Pa, f = {:.4g} Hz", f.q_pa, f.frequency_hz);
     if (spec.flutter.mass_ratio > 0.0) {
-      const double fsi =
-          rom::flutter_speed_index(f.q_pa, r.condition.density_kg_m3, spec.flutter.semi_chord_m,
-                                   omega_alpha, spec.flutter.mass_ratio);
+      const double fsi = coupling::flutter_speed_index(f.q_pa, r.condition.density_kg_m3,
+                                                       spec.flutter.semi_chord_m, omega_alpha,
+                                                       spec.flutter.mass_ratio);
       spdlog::info(
           "flutter speed index V_f / (b_s omega_alpha sqrt(mu)) = {:.4f} (b_s = {} m, "
           "mu = {})",
@@ -87,7 +87,7 @@ int rom_flutter_command(const std::filesystem::path& rom_file,
   if (spec.reference_model) {
     const rom::RomStateSpace exact = rom::lag_model_state_space(
         reference_lag_model(*spec.reference_model, model.mode_count()), q_train);
-    const rom::FlutterResult e = rom::find_flutter(model, exact, q_train, o);
+    const coupling::FlutterResult e = coupling::find_flutter(model, exact, q_train, o);
     if (e.found && f.found)
       spdlog::info(
           "[rom.reference_model] itself (exact, continuous): q_f = {:.6g} Pa, f_f = {:.5g} "

@@ -6,10 +6,8 @@ add_library(mtsflow_rom
   arx_order_search.cpp
   arx_state_space.cpp
   samples.cpp
-  flutter.cpp
   lag_model.cpp
-  rom_csd.cpp
   rom_record.cpp
   signal_3211.cpp
 )
-target_link_libraries(mtsflow_rom PUBLIC mtsflow_structure Eigen3::Eigen PRIVATE fmt::fmt mtsflow_options)
+target_link_libraries(mtsflow_rom PUBLIC mtsflow_engine Eigen3::Eigen PRIVATE fmt::fmt mtsflow_options)

@@ -8,11 +8,20 @@
 #include <iostream>
 
 #include "engine/core/error.hpp"
-#include "engine/rom/flutter.hpp"
+#include "engine/coupling/flutter.hpp"
 #include "engine/rom/signal_3211.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 namespace {
+
+using rom::continuous_state_space;
+using rom::discrete_from_continuous;
+using rom::fit_arx;
+using rom::make_signal_3211;
+using rom::RomStateSpace;
+using rom::Samples;
+using rom::Signal3211Options;
+using rom::simulate_state_space;
 
 struct TypicalSection {
   double m = 1.0, s_alpha = 0.1, i_alpha = 0.25;   // per unit span, b = 1
@@ -100,4 +109,4 @@ TEST(Flutter, IdentifiedRomRecoversTheFlutterOfTheContinuousModel) {
 }
 
 }  // namespace
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling

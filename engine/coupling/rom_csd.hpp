@@ -14,13 +14,13 @@
 #include "engine/rom/arx.hpp"
 #include "engine/structure/silms.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 
 class RomCsdMarcher {
  public:
   /// Throws InputError when ts differs from the ROM's by more than 1e-9 relative, or when the
   /// ROM's input/output counts differ from the structure's mode count.
-  RomCsdMarcher(const structure::ModalModel& structure, ArxModel rom, double time_step_s,
+  RomCsdMarcher(const structure::ModalModel& structure, rom::ArxModel rom, double time_step_s,
                 double force_scale = 1.0);
 
   /// Restarts at (xi, xi_dot, t) with ARX histories at the static equilibrium of the current xi
@@ -43,7 +43,7 @@ class RomCsdMarcher {
   const structure::SilmsIntegrator& structure() const { return silms_; }
 
  private:
-  ArxModel rom_;
+  rom::ArxModel rom_;
   double force_scale_;
   structure::SilmsIntegrator silms_;
   Eigen::MatrixXd y_past_;  // row i-1 = f_ARX(k-i), i = 1..na
@@ -51,4 +51,4 @@ class RomCsdMarcher {
   Eigen::VectorXd correction_, external_;
 };
 
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling

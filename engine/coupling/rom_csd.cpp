@@ -1,13 +1,13 @@
-#include "engine/rom/rom_csd.hpp"
+#include "engine/coupling/rom_csd.hpp"
 
 #include <cmath>
 #include <utility>
 
 #include "engine/core/error.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 
-RomCsdMarcher::RomCsdMarcher(const structure::ModalModel& structure, ArxModel rom,
+RomCsdMarcher::RomCsdMarcher(const structure::ModalModel& structure, rom::ArxModel rom,
                              double time_step_s, double force_scale)
     : rom_(std::move(rom)), force_scale_(force_scale), silms_(structure, time_step_s) {
   const int n = structure.mode_count();
@@ -42,7 +42,7 @@ void RomCsdMarcher::reset(const Eigen::VectorXd& xi, const Eigen::VectorXd& xi_d
 Eigen::VectorXd RomCsdMarcher::arx_force() const {
   Eigen::MatrixXd u = u_past_;
   u.row(0) = silms_.xi().transpose();
-  return force_scale_ * arx_output(rom_, y_past_, u);
+  return force_scale_ * rom::arx_output(rom_, y_past_, u);
 }
 
 void RomCsdMarcher::set_cfd_force(const Eigen::VectorXd& f_cfd) {
@@ -55,7 +55,7 @@ void RomCsdMarcher::set_cfd_force(const Eigen::VectorXd& f_cfd) {
 void RomCsdMarcher::advance(long steps) {
   for (long s = 0; s < steps; ++s) {
     u_past_.row(0) = silms_.xi().transpose();
-    const Eigen::VectorXd f_arx = arx_output(rom_, y_past_, u_past_);
+    const Eigen::VectorXd f_arx = rom::arx_output(rom_, y_past_, u_past_);
     silms_.step(Eigen::VectorXd(force_scale_ * f_arx + correction_ + external_));
     for (Eigen::Index i = y_past_.rows() - 1; i > 0; --i) y_past_.row(i) = y_past_.row(i - 1);
     y_past_.row(0) = f_arx.transpose();
@@ -63,4 +63,4 @@ void RomCsdMarcher::advance(long steps) {
   }
 }
 
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling

@@ -13,12 +13,12 @@
 #include "engine/rom/arx_state_space.hpp"
 #include "engine/structure/modal_model.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 
 /// The coupled continuous state matrix at dynamic pressure q (ROM must be continuous, with as
 /// many inputs/outputs as the structure has modes; InputError otherwise).
-Eigen::MatrixXd aeroelastic_matrix(const structure::ModalModel& structure, const RomStateSpace& rom,
-                                   double q_train_pa, double q_pa);
+Eigen::MatrixXd aeroelastic_matrix(const structure::ModalModel& structure,
+                                   const rom::RomStateSpace& rom, double q_train_pa, double q_pa);
 
 struct FlutterOptions {
   double q_min_pa = 0.0;
@@ -30,7 +30,7 @@ struct FlutterOptions {
 
 struct FlutterCurvePoint {
   double q_pa = 0.0;
-  std::vector<Pole> poles;  ///< continuous poles (frequency, damping), by frequency
+  std::vector<rom::Pole> poles;  ///< continuous poles (frequency, damping), by frequency
 };
 
 struct FlutterResult {
@@ -40,11 +40,11 @@ struct FlutterResult {
   std::vector<FlutterCurvePoint> curve;  ///< the scan (damping/frequency curves)
 };
 
-FlutterResult find_flutter(const structure::ModalModel& structure, const RomStateSpace& rom,
+FlutterResult find_flutter(const structure::ModalModel& structure, const rom::RomStateSpace& rom,
                            double q_train_pa, const FlutterOptions& options = {});
 
 /// Flutter speed index V_f / (b_s omega_alpha sqrt(mu)), V_f = sqrt(2 q_f / rho).
 double flutter_speed_index(double q_flutter_pa, double density_kg_m3, double semi_chord_m,
                            double omega_alpha_rad_s, double mass_ratio);
 
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling

@@ -2,11 +2,14 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.hpp"
-#include "engine/rom/rom_csd.hpp"
-#include "rom_test_support.hpp"
+#include "engine/coupling/rom_csd.hpp"
+#include "tests/rom/rom_test_support.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 namespace {
+
+using rom::ArxModel;
+namespace test = rom::test;
 
 structure::ModalModel two_modes() {
   structure::ModalModel m;
@@ -79,4 +82,4 @@ TEST(RomCsd, RefusesMismatchedStepOrModeCount) {
 }
 
 }  // namespace
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling

@@ -1,4 +1,4 @@
-#include "engine/rom/flutter.hpp"
+#include "engine/coupling/flutter.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,10 +7,10 @@
 #include "engine/core/error.hpp"
 #include "engine/structure/state_space.hpp"
 
-namespace mtsflow::rom {
+namespace mtsflow::coupling {
 
-Eigen::MatrixXd aeroelastic_matrix(const structure::ModalModel& structure, const RomStateSpace& rom,
-                                   double q_train_pa, double q_pa) {
+Eigen::MatrixXd aeroelastic_matrix(const structure::ModalModel& structure,
+                                   const rom::RomStateSpace& rom, double q_train_pa, double q_pa) {
   const Eigen::Index n = structure.mode_count(), na = rom.a.rows();
   if (!rom.continuous || rom.b.cols() != n || rom.c.rows() != n || rom.d.rows() != n ||
       rom.d.cols() != n) {
@@ -39,8 +39,8 @@ struct Growth {
   std::complex<double> pole;
 };
 
-Growth growth(const structure::ModalModel& st, const RomStateSpace& rom, double q_train, double q,
-              double tol) {
+Growth growth(const structure::ModalModel& st, const rom::RomStateSpace& rom, double q_train,
+              double q, double tol) {
   const Eigen::VectorXcd ev = aeroelastic_matrix(st, rom, q_train, q).eigenvalues();
   Growth g;
   for (Eigen::Index i = 0; i < ev.size(); ++i) {
@@ -55,7 +55,7 @@ Growth growth(const structure::ModalModel& st, const RomStateSpace& rom, double 
 
 }  // namespace
 
-FlutterResult find_flutter(const structure::ModalModel& st, const RomStateSpace& rom,
+FlutterResult find_flutter(const structure::ModalModel& st, const rom::RomStateSpace& rom,
                            double q_train_pa, const FlutterOptions& o) {
   if (o.scan_points < 2 || !(o.q_max_pa > o.q_min_pa) || !(o.q_min_pa >= 0.0)) {
     throw InputError("flutter: expected 0 <= q_min < q_max and at least 2 scan points");
@@ -65,12 +65,12 @@ FlutterResult find_flutter(const structure::ModalModel& st, const RomStateSpace&
   bool prev_unstable = growth(st, rom, q_train_pa, q_prev, o.growth_tolerance).rate > 0.0;
   for (int i = 0; i < o.scan_points; ++i) {
     const double q = o.q_min_pa + (o.q_max_pa - o.q_min_pa) * i / (o.scan_points - 1);
-    RomStateSpace cont;
+    rom::RomStateSpace cont;
     cont.continuous = true;
     cont.a = aeroelastic_matrix(st, rom, q_train_pa, q);
     FlutterCurvePoint point;
     point.q_pa = q;
-    point.poles = stability_report(cont).poles;
+    point.poles = rom::stability_report(cont).poles;
     r.curve.push_back(point);
     const bool unstable = growth(st, rom, q_train_pa, q, o.growth_tolerance).rate > 0.0;
     if (!r.found && unstable && !prev_unstable) {
@@ -102,4 +102,4 @@ double flutter_speed_index(double q_flutter_pa, double density_kg_m3, double sem
   return v / (semi_chord_m * omega_alpha_rad_s * std::sqrt(mass_ratio));
 }
 
-}  // namespace mtsflow::rom
+}  // namespace mtsflow::coupling
