@@ -3,6 +3,7 @@
 add_library(mtsflow_coupling
   flutter.cpp
   rom_csd.cpp
+  time_scales.cpp
 )
 target_link_libraries(mtsflow_coupling PUBLIC mtsflow_rom mtsflow_structure Eigen3::Eigen
-                      PRIVATE mtsflow_options)
+                      PRIVATE fmt::fmt mtsflow_options)
