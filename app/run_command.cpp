@@ -90,7 +90,7 @@ int run_command(const std::filesystem::path& case_file, const GlobalOptions& opt
 
   // The physical step: each module's stages, then record and write.
   graph::StageGraph g("physical step");
-  std::vector<graph::StageGraph::StageId> advanced;
+  std::vector<graph::After> advanced;
   for (const auto& m : modules)
     for (auto id : m->add_stages(g)) advanced.push_back(id);
   g.add("history", append_history, advanced);
