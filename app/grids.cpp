@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "engine/mesh/box_mesh.hpp"
+#include "engine/motion/prescribed_motion.hpp"
 #include "io/geometry/geometry_spec.hpp"
 #include "io/geometry/grids.hpp"
 #include "io/gmsh/gmsh_generate.hpp"
@@ -122,6 +123,11 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
                                       const GridOptions& options) {
   bool reference = false;
   std::vector<PreparedGrid> grids;
+  for (std::size_t i = 0; i < c.grids.size(); ++i) {
+    if (c.grids[i].motion == mesh::MotionKind::deform)  // before the (slow) grid is made
+      motion::check_deformation(c.grids[i].deform, c.file.string() + ": key 'grid[" +
+                                                       std::to_string(i) + "].motion.amplitude_m'");
+  }
   for (const io::GridSpec& spec : c.grids) {
     const auto t0 = std::chrono::steady_clock::now();
     mesh::Mesh m = make_grid_mesh(c, spec, options);

@@ -2,12 +2,17 @@
 
 #include <tbb/parallel_for.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/core/error.hpp"
 #include "engine/motion/rigid_motion.hpp"
 
 namespace mtsflow::motion {
@@ -29,6 +34,20 @@ BoxDeformation box_deformation(const mesh::DeformMotion& d) {
   b.direction = d.direction;
   b.twist = d.twist;
   return b;
+}
+
+void check_deformation(const mesh::DeformMotion& d, std::string_view key) {
+  const double bound = box_deformation(d).max_displacement_gradient();
+  if (bound < 1.0) return;
+  std::ostringstream text;
+  text << key
+       << ": expected a deformation that keeps cells from folding (displacement-gradient bound "
+          "a pi G (|e| + 2 sqrt(3) |b|) < 1), found a bound of "
+       << std::setprecision(4) << bound << " for a = ";
+  std::array<char, 32> a{};
+  const auto end = std::to_chars(a.data(), a.data() + a.size(), d.amplitude_m).ptr;
+  text << std::string_view(a.data(), static_cast<std::size_t>(end - a.data())) << " m";
+  throw InputError(text.str());
 }
 
 double pitch_angle(const mesh::PitchMotion& p, double time_s) {

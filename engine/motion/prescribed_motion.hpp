@@ -8,6 +8,7 @@
 // A deforming grid (kind deform: the box deformation of deformation.hpp) is not rigid: its face
 // speeds come from the swept volumes of each step (deforming_face_speeds).
 #include <span>
+#include <string_view>
 
 #include "engine/mesh/domain.hpp"
 #include "engine/motion/ale_face_speed.hpp"
@@ -22,6 +23,12 @@ bool deforms(const mesh::ComponentGrid& grid);
 
 /// The box deformation of a DeformMotion (omega = 2 pi f).
 BoxDeformation box_deformation(const mesh::DeformMotion& d);
+
+/// Checks that a deformation keeps cells from folding: InputError "<key>: expected a deformation
+/// that keeps cells from folding (...), found a bound of B for a = A m" unless the bound of its
+/// displacement gradient, BoxDeformation::max_displacement_gradient, is below 1. `key` names the
+/// amplitude (a case file and key, say).
+void check_deformation(const mesh::DeformMotion& d, std::string_view key);
 
 /// Moves every point from its position at t = 0 (x0) to its position at time t (x).
 void move_grid(const mesh::ComponentGrid& grid, std::span<const Vec3> x0, double time_s,

@@ -3,13 +3,11 @@
 #include "io/case/case.hpp"
 
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "engine/core/error.hpp"
-#include "engine/motion/prescribed_motion.hpp"
 #include "io/case/case_rom.hpp"
 #include "io/case/case_schema.hpp"
 #include "io/case/schema.hpp"
@@ -111,36 +109,18 @@ void check_structure(const toml::table& doc, const fs::path& folder, Problems& p
                      std::to_string(modes) + " values, found " + std::to_string(k->size()));
 }
 
-/// A deform motion: a box with positive sides, and a one-to-one map (the bound of the
-/// displacement gradient, BoxDeformation::max_displacement_gradient, below 1).
+/// A deform motion: a box with positive sides. (That the deformation keeps cells from folding is
+/// checked where the grid's motion is set up, motion::check_deformation.)
 void check_deform(const toml::table& motion, const std::string& path, Problems& problems) {
   if (motion["kind"].value_or(std::string()) != "deform") return;
   const auto lo = vec3(motion.get("box_min_m"));
   const auto hi = vec3(motion.get("box_max_m"));
-  const auto a = motion["amplitude_m"].value<double>();
-  if (!lo || !hi || !a) return;
+  if (!lo || !hi) return;
   if (!(hi->x > lo->x && hi->y > lo->y && hi->z > lo->z)) {
     problems.add(schema::position(motion.get("box_max_m")->source()),
                  "key '" + path + ".box_max_m': expected every component > box_min_m " +
                      vec3_text(*lo) + ", found " + vec3_text(*hi));
-    return;
   }
-  mesh::DeformMotion d;
-  d.min_m = *lo;
-  d.max_m = *hi;
-  d.amplitude_m = *a;
-  d.direction = vec3(motion.get("direction")).value_or(d.direction);
-  d.twist = motion["twist"].value_or(0.0);
-  const double bound = motion::box_deformation(d).max_displacement_gradient();
-  std::ostringstream bound_text;
-  bound_text << std::setprecision(4) << bound;
-  if (!(bound < 1.0))
-    problems.add(schema::position(motion.get("amplitude_m")->source()),
-                 "key '" + path +
-                     ".amplitude_m': expected a deformation that keeps cells from "
-                     "folding (displacement-gradient bound a pi G (|e| + 2 sqrt(3) |b|) < 1), "
-                     "found a bound of " +
-                     bound_text.str() + " for a = " + schema::format_number(*a) + " m");
 }
 
 /// Checks across keys that the schema cannot express.

@@ -275,21 +275,13 @@ twist = 0.25)"),
   EXPECT_EQ(g.deform.twist, 0.25);
 }
 
-TEST(CaseFileErrors, DeformMotionMustKeepCellsFromFolding) {
+// That the deformation keeps cells from folding is checked where the grid's motion is set up
+// (motion::check_deformation, tests/motion): the reader checks the box's sides.
+TEST(CaseFileErrors, DeformMotionNeedsABoxWithPositiveSides) {
   const std::string motion = R"(kind = "rigid"
 velocity_m_per_s = [0, 0, -1]
 angular_velocity_rad_per_s = [0, 0.5, 0]
 centre_m = [0, 0, 0.5])";
-  // Box 1 x 1 x 1: G = sqrt(3), bound = a pi sqrt(3) |e| = 0.2 pi sqrt(3) = 1.088.
-  const std::string m = error_of(edited(motion, R"(kind = "deform"
-box_min_m = [-0.5, -0.5, 0.0]
-box_max_m = [0.5, 0.5, 1.0]
-amplitude_m = 0.2
-frequency_hz = 5.0)"));
-  expect_contains(m,
-                  "dir/bad.toml:35:15: key 'grid[1].motion.amplitude_m': expected a "
-                  "deformation that keeps cells from folding");
-  expect_contains(m, "found a bound of 1.088 for a = 0.2 m");
   const std::string b = error_of(edited(motion, R"(kind = "deform"
 box_min_m = [-0.5, -0.5, 0.0]
 box_max_m = [0.5, -0.5, 1.0]

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "engine/core/error.hpp"
 #include "engine/mesh/box_mesh.hpp"
 #include "engine/mesh/quality.hpp"
 #include "engine/motion/deformation.hpp"
@@ -112,6 +114,31 @@ TEST(BoxDeformation, NothingMovesOutsideTheBox) {
     EXPECT_EQ(norm(d.displacement(x, 0.4)), 0.0);
     EXPECT_EQ(norm(d.velocity(x, 0.4)), 0.0);
   }
+}
+
+TEST(PrescribedMotion, CheckDeformationRefusesCellsThatFold) {
+  // Box 1 x 1 x 1: G = sqrt(3), bound = a pi sqrt(3) |e| = 0.2 pi sqrt(3) = 1.088 (e = z, b = 0).
+  mesh::DeformMotion d{{-0.5, -0.5, 0.0}, {0.5, 0.5, 1.0}, 0.2, 5.0, {0.0, 0.0, 1.0}, 0.0};
+  std::string m;
+  try {
+    check_deformation(d, "dir/bad.toml: key 'grid[1].motion.amplitude_m'");
+  } catch (const InputError& e) {
+    m = e.what();
+  }
+  EXPECT_EQ(m,
+            "dir/bad.toml: key 'grid[1].motion.amplitude_m': expected a deformation that keeps "
+            "cells from folding (displacement-gradient bound a pi G (|e| + 2 sqrt(3) |b|) < 1), "
+            "found a bound of 1.088 for a = 0.2 m");
+  d.amplitude_m = 0.01;
+  EXPECT_NO_THROW(check_deformation(d, "a"));
+  d.twist = 0.5;  // 0.01 pi sqrt(3) (1 + sqrt(3)) = 0.149
+  EXPECT_NO_THROW(check_deformation(d, "a"));
+  d.twist = 4.0;  // 0.01 pi sqrt(3) (1 + 8 sqrt(3)) = 0.81
+  EXPECT_NO_THROW(check_deformation(d, "a"));
+  d.twist = 5.0;  // 0.01 pi sqrt(3) (1 + 10 sqrt(3)) = 0.997
+  EXPECT_NO_THROW(check_deformation(d, "a"));
+  d.twist = 5.1;  // 1.016
+  EXPECT_THROW(check_deformation(d, "a"), InputError);
 }
 
 TEST(PrescribedMotion, DeformKindMovesAndReportsItsPointVelocities) {
