@@ -13,5 +13,5 @@ add_library(mtsflow_io_geometry
   grid_cache.cpp
   grid_outputs.cpp
 )
-target_link_libraries(mtsflow_io_geometry PUBLIC mtsflow_io_gmsh mtsflow_engine
+target_link_libraries(mtsflow_io_geometry PUBLIC mtsflow_io_gmsh mtsflow_structure mtsflow_engine
                       PRIVATE Gmsh::gmsh mtsflow_options)

@@ -9,16 +9,21 @@
 #include <string_view>
 
 #include "engine/core/vec3.hpp"
+#include "engine/structure/agard445.hpp"
 
 namespace mtsflow::geometry {
 
+static_assert(structure::agard445::planform.root_leading_edge_x_m == 0.0,
+              "WingSpec puts the root leading edge at the origin");
+
 /// Straight-tapered half wing with one symmetric section (no twist, no dihedral): flat tip,
-/// closed (sharp) trailing edge, root section in the symmetry plane.
+/// closed (sharp) trailing edge, root section in the symmetry plane, root leading edge at the
+/// origin. Defaults: the AGARD 445.6 planform of the engine (structure::agard445::planform).
 struct WingSpec {
-  double root_chord_m = 0.5587;
-  double tip_chord_m = 0.3682;
-  double semi_span_m = 0.762;
-  double tip_leading_edge_x_m = 0.8094;
+  double root_chord_m = structure::agard445::planform.root_chord_m;
+  double tip_chord_m = structure::agard445::planform.tip_chord_m;
+  double semi_span_m = structure::agard445::planform.semi_span_m;
+  double tip_leading_edge_x_m = structure::agard445::planform.tip_leading_edge_x_m;
   /// Half-thickness table (x/c and z/c in percent, '#' comments, one header line); relative
   /// paths are taken from the current directory.
   std::filesystem::path section_file = "data/agard445/naca65a004_half_thickness.csv";
