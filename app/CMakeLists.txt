@@ -1,8 +1,9 @@
 # The `mtsflow` command line: a thin layer that parses, builds, runs and reports.
 add_library(mtsflow_app_core
-  flow_common.cpp flow_steady.cpp flow_unsteady.cpp grid_module.cpp grids.cpp info_command.cpp logging.cpp mesh_command.cpp modal.cpp progress.cpp
-  report.cpp rigid_module.cpp rom_check.cpp rom_common.cpp rom_flutter.cpp rom_signal.cpp
-  rom_train.cpp run_command.cpp structure_module.cpp)
+  flow_common.cpp flow_outputs.cpp flow_participant.cpp grid_participant.cpp grids.cpp
+  info_command.cpp logging.cpp mesh_command.cpp modal.cpp progress.cpp pseudo_time_loop.cpp
+  report.cpp rigid_participant.cpp rom_check.cpp rom_common.cpp rom_flutter.cpp rom_signal.cpp
+  rom_train.cpp run_command.cpp structure_participant.cpp)
 target_include_directories(mtsflow_app_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mtsflow_app_core
   PUBLIC mtsflow_engine mtsflow_graph mtsflow_io_case mtsflow_io_gmsh mtsflow_io_vtk

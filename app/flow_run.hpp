@@ -1,5 +1,7 @@
 #pragma once
-// The flow solver in the command line: a case's [flow] table on its prepared grids.
+// The flow solver in the command line: a case's [flow] table on its prepared grids (options,
+// geometry, wall distance, loads, ParaView fields); the flow participant (flow_participant.hpp)
+// runs it.
 #include <filesystem>
 #include <span>
 #include <string>
@@ -111,15 +113,5 @@ std::vector<std::filesystem::path> write_wall_surfaces(const PreparedGrid& g,
                                                        const FlowFields& f,
                                                        const std::filesystem::path& folder,
                                                        const std::string& suffix);
-
-/// Runs a steady flow (mode = "steady") on the first grid; writes into `out`. Returns the exit
-/// code. A non-physical state is a RunError (exit 2) after the last good state is written.
-int steady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
-                    const std::filesystem::path& out, const std::filesystem::path& dump_graph);
-
-/// Runs an unsteady flow (mode = "unsteady"): dual time stepping over the case's [time] steps,
-/// the first grid moving with its prescribed motion.
-int unsteady_flow_run(const io::Case& c, std::vector<PreparedGrid>& grids,
-                      const std::filesystem::path& out, const std::filesystem::path& dump_graph);
 
 }  // namespace mtsflow::app

@@ -29,6 +29,10 @@ class PseudoTimeGraph {
   const std::vector<double>& run();
 
   const StageGraph& stages() const { return graph_; }
+  /// The iteration's graph, to nest in a loop (a repeat-until node).
+  StageGraph& stages() { return graph_; }
+  /// The residual norms of the last iteration, one per grid.
+  const std::vector<double>& norms() const { return norms_; }
 
  private:
   std::vector<Grid> grids_;

@@ -321,6 +321,11 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     st.damping_ratio = s["damping_ratio"].value_or(0.0);
     st.release_load_n = vec3(s["release_load_n"].node()).value_or(Vec3{});
     st.attachment_point_m = vec3(s["attachment_point_m"].node()).value_or(Vec3{});
+    if (const auto* v = s["initial_modal_velocity"].as_array())
+      for (const toml::node& x : *v) st.initial_modal_velocity.push_back(x.value_or(0.0));
+    st.hold = s["hold"].value_or(false);
+    st.wall_marker = s["wall_marker"].value_or(std::string("wing"));
+    st.deformation_radius_m = s["deformation_radius_m"].value_or(1.0);
     c.structure = st;
   }
   if (const auto r = doc["rigid"]; has.rigid) {

@@ -65,6 +65,10 @@ struct StructureSpec {
   double damping_ratio = 0.0;
   Vec3 release_load_n;
   Vec3 attachment_point_m;
+  std::vector<double> initial_modal_velocity;  ///< xi_dot(0) per mode (missing: 0)
+  bool hold = false;                           ///< with a flow: held at its initial state
+  std::string wall_marker = "wing";            ///< with a flow: the wall it carries
+  double deformation_radius_m = 1.0;           ///< with a flow: the volume deformation's fade
 };
 
 /// [rigid]: a 6-DOF body in free flight under gravity.

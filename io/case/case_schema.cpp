@@ -204,6 +204,16 @@ schema::Key make_case_schema() {
                   "before release (CFD axes, z up).").default_to(zero),
       float_array("attachment_point_m", 3, "m", "Where the load acts (x, y on the wing plane).")
           .default_to(zero),
+      float_array("initial_modal_velocity", 0, "m kg^0.5/s", "Initial rate of each modal "
+                  "coordinate, xi_dot(0) (missing modes: 0)."),
+      boolean("hold", "Held at its initial state: with a [flow], the generalized forces are "
+              "computed and recorded but the structure does not move (a rigid wing).")
+          .default_to(false),
+      string("wall_marker", "With a [flow]: the wall marker of the flow's grid that the "
+             "structure carries (loads in, modal displacements out).").default_to("wing"),
+      floating("deformation_radius_m", "m", "With a [flow]: the provisional volume deformation "
+               "fades the wall's modal displacement to zero over this distance from the wall.")
+          .above(0.0).default_to(1.0),
     }),
     table("rigid", "6-DOF rigid body (paper section 2.4, docs/theory/rigid-body.md): free "
           "flight under gravity. Defaults: the store of the reference case.", {

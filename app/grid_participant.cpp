@@ -1,12 +1,14 @@
-// Moving component grids: each rigid grid is moved to its position at the step's time and its
-// median-dual metrics are rebuilt, as the ALE flow solver will; the geometric invariants (dual
-// volume, centroid, closure) are recorded.
+// Moving component grids without a flow: each grid moves to its position at the step's time
+// (coupling::MovingGrid, as the flow's grids do) and its median-dual metrics are rebuilt; the
+// geometric invariants (dual volume, centroid, closure) are recorded.
 #include <fmt/core.h>
 
 #include <span>
 
-#include "app/run_module.hpp"
+#include "app/grids.hpp"
+#include "app/structure_participant.hpp"
 #include "engine/core/error.hpp"
+#include "engine/coupling/moving_grid.hpp"
 #include "engine/motion/prescribed_motion.hpp"
 #include "io/vtk/pvd_series.hpp"
 #include "io/vtk/vtu_writer.hpp"
@@ -15,7 +17,6 @@ namespace mtsflow::app {
 namespace {
 
 struct GridState {
-  std::vector<Vec3> x0;  ///< vertex positions at t = 0
   double volume = 0.0, closure = 0.0;
   Vec3 centroid;
 };
@@ -46,17 +47,19 @@ std::vector<double> grid_velocity(const PreparedGrid& g, std::span<const Vec3> x
   return w;
 }
 
-class GridModule final : public RunModule {
+class GridParticipant final : public Participant {
  public:
-  GridModule(std::vector<PreparedGrid> grids, const RunClock& clock, std::filesystem::path out)
+  GridParticipant(std::vector<PreparedGrid> grids, const coupling::Clock& clock,
+                  std::filesystem::path out)
       : grids_(std::move(grids)),
         state_(grids_.size()),
         clock_(clock),
         out_(std::move(out)),
         pvd_(out_ / "solution.pvd") {
     for (std::size_t k = 0; k < grids_.size(); ++k) {
-      const auto& m = grids_[k].grid.mesh;
-      state_[k].x0.assign(m.points().begin(), m.points().end());
+      moving_.push_back(std::make_unique<coupling::MovingGrid>(
+          grids_[k].grid, grids_[k].dual, coupling::prescribed_motion_source(grids_[k].grid),
+          false));
       measure(grids_[k], state_[k]);
     }
   }
@@ -77,33 +80,28 @@ class GridModule final : public RunModule {
       row.insert(row.end(), {s.centroid.x, s.centroid.y, s.centroid.z, s.volume, s.closure});
   }
 
-  std::vector<graph::StageGraph::StageId> add_stages(graph::StageGraph& g) override {
-    std::vector<graph::StageGraph::StageId> done;
+  void add_stages(graph::PhysicalStepGraph& step) override {
     for (std::size_t k = 0; k < grids_.size(); ++k) {
-      if (!motion::moves(grids_[k].grid)) continue;
-      const auto move = g.add("move " + grids_[k].grid.name, [this, k] {
-        motion::move_grid(grids_[k].grid, state_[k].x0, clock_.time_s,
-                          grids_[k].grid.mesh.points());
-      });
-      done.push_back(g.add("metrics " + grids_[k].grid.name,
-                           [this, k] {
-                             grids_[k].dual = mesh::build_median_dual(
-                                 grids_[k].grid.mesh, !grids_[k].dual.cell_pieces.empty());
-                             measure(grids_[k], state_[k]);
-                             if (!(state_[k].closure < 1e-10))
-                               throw RunError(fmt::format(
-                                   "step {}: grid '{}' lost closure of its control volumes "
-                                   "(error {:.3e})",
-                                   clock_.step, grids_[k].grid.name, state_[k].closure));
-                           },
-                           {move}));
+      if (!moving_[k]->moving()) continue;
+      const auto moved = step.add(graph::Phase::motion, "grid_motion " + grids_[k].grid.name,
+                                  [this, k] { moving_[k]->move_to(clock_.time_s, clock_.step_s); });
+      step.add(
+          graph::Phase::motion, "metrics " + grids_[k].grid.name,
+          [this, k] {
+            measure(grids_[k], state_[k]);
+            if (!(state_[k].closure < 1e-10))
+              throw RunError(fmt::format(
+                  "step {}: grid '{}' lost closure of its control volumes (error {:.3e})",
+                  clock_.step, grids_[k].grid.name, state_[k].closure));
+          },
+          {moved}, "dual_ready");
     }
-    return done;
   }
 
   void write_snapshot() override {
     for (std::size_t k = 0; k < grids_.size(); ++k) {
-      const std::vector<double> w = grid_velocity(grids_[k], state_[k].x0, clock_.time_s);
+      const std::vector<double> w =
+          grid_velocity(grids_[k], moving_[k]->initial_points(), clock_.time_s);
       const io::Field fields[] = {{"dual_volume", 1, grids_[k].dual.volume},
                                   {"grid_velocity", 3, w}};
       const auto file =
@@ -133,16 +131,18 @@ class GridModule final : public RunModule {
  private:
   std::vector<PreparedGrid> grids_;
   std::vector<GridState> state_;
-  const RunClock& clock_;
+  std::vector<std::unique_ptr<coupling::MovingGrid>> moving_;
+  const coupling::Clock& clock_;
   std::filesystem::path out_;
   io::PvdSeries pvd_;
 };
 
 }  // namespace
 
-std::unique_ptr<RunModule> make_grid_module(std::vector<PreparedGrid> grids, const RunClock& clock,
-                                            const std::filesystem::path& out) {
-  return std::make_unique<GridModule>(std::move(grids), clock, out);
+std::unique_ptr<Participant> make_grid_participant(std::vector<PreparedGrid> grids,
+                                                   const coupling::Clock& clock,
+                                                   const std::filesystem::path& out) {
+  return std::make_unique<GridParticipant>(std::move(grids), clock, out);
 }
 
 }  // namespace mtsflow::app

@@ -1,6 +1,9 @@
-// The store as a 6-DOF rigid body in free flight under gravity (paper section 2.4;
-// docs/theory/rigid-body.md). Records the trajectory in CFD axes (x aft, y right wing, z up), the
-// attitude, the body rates and the invariants (energy, angular momentum).
+// The store as a 6-DOF rigid body (paper section 2.4; docs/theory/rigid-body.md): in free flight
+// under gravity, or, with a [flow], carrying the flow's grid rigidly and driven by the pressure
+// loads on its wall marker "store" about its centre of mass (the body leads the step: it advances
+// with the loads of t^n, extrapolated by the integrator, then the grid moves to its pose at
+// t^(n+1)). Records the trajectory in CFD axes (x aft, y right wing, z up), the attitude, the
+// body rates and the invariants (energy, angular momentum), and the loads when coupled.
 #include <fmt/core.h>
 #include <spdlog/spdlog.h>
 
@@ -8,7 +11,9 @@
 #include <optional>
 #include <utility>
 
-#include "app/run_module.hpp"
+#include "app/grids.hpp"
+#include "app/structure_participant.hpp"
+#include "engine/coupling/body_loads.hpp"
 #include "engine/rigid/attitude.hpp"
 #include "engine/rigid/dynamics.hpp"
 #include "engine/rigid/frames.hpp"
@@ -58,10 +63,15 @@ std::pair<mesh::Mesh, Vec3> store_surface(const io::Case& c, const std::filesyst
           geometry::store_placement(g.store).centre_of_mass_m};
 }
 
-class RigidModule final : public RunModule {
+/// The wall marker a coupled rigid body carries.
+constexpr const char* store_marker = "store";
+
+class RigidParticipant final : public Participant {
  public:
-  RigidModule(const io::Case& c, const RunClock& clock, std::filesystem::path out)
-      : body_(make_body(*c.rigid)),
+  RigidParticipant(const io::Case& c, const coupling::Clock& clock, std::filesystem::path out,
+                   FlowParticipant* flow)
+      : flow_(flow),
+        body_(make_body(*c.rigid)),
         integrator_(body_, initial_state(*c.rigid)),
         origin_cfd_(rigid::to_eigen(c.rigid->position_m)),
         clock_(clock),
@@ -74,8 +84,11 @@ class RigidModule final : public RunModule {
       surface_ = std::move(surface);
       surface_centre_ = centre;
       x0_.assign(surface_->points().begin(), surface_->points().end());
-      initial_rotation_ = rigid::body_to_earth(integrator_.state().attitude);
     }
+    initial_rotation_ = rigid::body_to_earth(integrator_.state().attitude);
+    if (flow_)
+      flow_->set_motion_source(
+          coupling::rigid_body_motion_source([this] { return pose(); }, c.rigid->position_m));
   }
 
   std::vector<io::Column> columns() const override {
@@ -86,6 +99,10 @@ class RigidModule final : public RunModule {
     for (const char* a : {"p", "q", "r"}) c.push_back({fmt::format("store.{}", a), "rad/s"});
     c.push_back({"store.energy", "J"});
     c.push_back({"store.angular_momentum", "kg m^2/s"});
+    if (flow_) {
+      for (const char* a : {"x", "y", "z"}) c.push_back({fmt::format("store.F{}", a), "N"});
+      for (const char* a : {"x", "y", "z"}) c.push_back({fmt::format("store.M{}", a), "N m"});
+    }
     return c;
   }
 
@@ -98,23 +115,73 @@ class RigidModule final : public RunModule {
     for (int k = 0; k < 3; ++k) row.push_back(s.angular_velocity_rad_per_s[k]);
     row.push_back(rigid::kinetic_energy_J(body_, s) + rigid::potential_energy_J(body_, s));
     row.push_back(rigid::angular_momentum_earth(body_, s).norm());
+    if (flow_)
+      row.insert(row.end(),
+                 {loads_.force_cfd_n.x, loads_.force_cfd_n.y, loads_.force_cfd_n.z,
+                  loads_.moment_cfd_n_m.x, loads_.moment_cfd_n_m.y, loads_.moment_cfd_n_m.z});
   }
 
-  std::vector<graph::StageGraph::StageId> add_stages(graph::StageGraph& g) override {
-    // Free flight: gravity only (the body adds it); no aerodynamic loads yet.
-    return {g.add("rigid body (6-DOF)", [this] {
-      integrator_.step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), clock_.step_s);
-    })};
+  void start() override {
+    if (flow_) loads_ = body_loads();
+  }
+
+  void add_stages(graph::PhysicalStepGraph& step) override {
+    // Gravity is the body's own; the flow's loads of t^n (CFD axes) turned into earth axes.
+    step.add(graph::Phase::advance, "rigid body (6-DOF)", [this] {
+      if (!flow_) {  // free flight
+        integrator_.step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), clock_.step_s);
+        return;
+      }
+      integrator_.step(rigid::cfd_to_earth(rigid::to_eigen(loads_.force_cfd_n)),
+                       rigid::cfd_to_earth(rigid::to_eigen(loads_.moment_cfd_n_m)), clock_.step_s,
+                       rigid::Axes::earth);
+    });
+    if (flow_) step.add(graph::Phase::loads, "store_loads", [this] { loads_ = body_loads(); });
+  }
+
+  /// The body's rotation since t = 0 in CFD axes: T R(t) R(0)^T T, T = diag(-1, 1, -1).
+  Eigen::Matrix3d rotation_cfd() const {
+    const Eigen::Matrix3d t = rigid::cfd_to_earth_rotation();
+    return t * rigid::body_to_earth(integrator_.state().attitude) * initial_rotation_.transpose() *
+           t;
+  }
+
+  /// The pose that carries the flow's grid: the centre of mass, the rotation since t = 0, the
+  /// velocity and angular velocity, all in CFD axes (body rates turned by T R(t)).
+  coupling::RigidPose pose() const {
+    const rigid::RigidState& s = integrator_.state();
+    const Eigen::Matrix3d r = rotation_cfd();
+    const Eigen::Matrix3d body_to_cfd = rigid::body_to_cfd(rigid::body_to_earth(s.attitude));
+    coupling::RigidPose p;
+    p.point_m = rigid::to_vec3(rigid::earth_point_to_cfd(s.position_m, origin_cfd_));
+    for (int i = 0; i < 3; ++i) p.rotation_rows[i] = {r(i, 0), r(i, 1), r(i, 2)};
+    p.velocity_m_per_s = rigid::to_vec3(body_to_cfd * s.velocity_m_per_s);
+    p.angular_velocity_rad_per_s = rigid::to_vec3(body_to_cfd * s.angular_velocity_rad_per_s);
+    return p;
+  }
+
+  /// The pressure loads on the store's wall about its centre of mass, CFD and body axes.
+  coupling::BodyLoads body_loads() const {
+    const PreparedGrid& g = flow_->grid();
+    const mesh::BoundaryMetrics* wall = nullptr;
+    for (const mesh::BoundaryMetrics& b : g.dual.boundary)
+      if (b.marker == store_marker) wall = &b;
+    const std::vector<Vec3> f =
+        flow_->nodal_pressure_forces(store_marker, "rigid (the store wall)");
+    const rigid::RigidState& s = integrator_.state();
+    const Eigen::Matrix3d cfd_to_body =
+        rigid::body_to_cfd(rigid::body_to_earth(s.attitude)).transpose();
+    return coupling::body_loads(
+        g.grid.mesh.points(), wall->vertices, f,
+        rigid::to_vec3(rigid::earth_point_to_cfd(s.position_m, origin_cfd_)), cfd_to_body);
   }
 
   /// The surface moved rigidly: x = c(t) + R_rel (x0 - c_geometry), with R_rel the body's
-  /// rotation since t = 0 in CFD axes (T R(t) R(0)^T T, T = diag(-1, 1, -1)).
+  /// rotation since t = 0 in CFD axes.
   void write_snapshot() override {
     if (!surface_) return;
     const rigid::RigidState& s = integrator_.state();
-    const Eigen::Matrix3d t = rigid::cfd_to_earth_rotation();
-    const Eigen::Matrix3d r =
-        t * rigid::body_to_earth(s.attitude) * initial_rotation_.transpose() * t;
+    const Eigen::Matrix3d r = rotation_cfd();
     const Eigen::Vector3d c = rigid::earth_point_to_cfd(s.position_m, origin_cfd_);
     const Eigen::Vector3d c0 = rigid::to_eigen(surface_centre_);
     for (std::size_t k = 0; k < x0_.size(); ++k)
@@ -139,10 +206,12 @@ class RigidModule final : public RunModule {
   }
 
  private:
+  FlowParticipant* flow_;
+  coupling::BodyLoads loads_;  ///< zero in free flight
   rigid::RigidBody body_;
   rigid::RigidIntegrator integrator_;
   Eigen::Vector3d origin_cfd_;
-  const RunClock& clock_;
+  const coupling::Clock& clock_;
   std::filesystem::path out_;
   io::PvdSeries pvd_;
   std::optional<mesh::Mesh> surface_;
@@ -153,9 +222,10 @@ class RigidModule final : public RunModule {
 
 }  // namespace
 
-std::unique_ptr<RunModule> make_rigid_module(const io::Case& c, const RunClock& clock,
-                                             const std::filesystem::path& out) {
-  return std::make_unique<RigidModule>(c, clock, out);
+std::unique_ptr<Participant> make_rigid_participant(const io::Case& c, const coupling::Clock& clock,
+                                                    const std::filesystem::path& out,
+                                                    FlowParticipant* flow) {
+  return std::make_unique<RigidParticipant>(c, clock, out, flow);
 }
 
 }  // namespace mtsflow::app
