@@ -63,14 +63,12 @@ std::pair<mesh::Mesh, Vec3> store_surface(const io::Case& c, const std::filesyst
           geometry::store_placement(g.store).centre_of_mass_m};
 }
 
-/// The wall marker a coupled rigid body carries.
-constexpr const char* store_marker = "store";
-
 class RigidParticipant final : public Participant {
  public:
   RigidParticipant(const io::Case& c, const coupling::Clock& clock, std::filesystem::path out,
                    FlowParticipant* flow)
       : flow_(flow),
+        marker_(c.rigid->wall_marker),
         body_(make_body(*c.rigid)),
         integrator_(body_, initial_state(*c.rigid)),
         origin_cfd_(rigid::to_eigen(c.rigid->position_m)),
@@ -165,15 +163,13 @@ class RigidParticipant final : public Participant {
     const PreparedGrid& g = flow_->grid();
     const mesh::BoundaryMetrics* wall = nullptr;
     for (const mesh::BoundaryMetrics& b : g.dual.boundary)
-      if (b.marker == store_marker) wall = &b;
-    const std::vector<Vec3> f =
-        flow_->nodal_pressure_forces(store_marker, "rigid (the store wall)");
+      if (b.marker == marker_) wall = &b;
+    const std::vector<Vec3> f = flow_->nodal_pressure_forces(marker_, "rigid.wall_marker");
     const rigid::RigidState& s = integrator_.state();
-    const Eigen::Matrix3d cfd_to_body =
-        rigid::body_to_cfd(rigid::body_to_earth(s.attitude)).transpose();
     return coupling::body_loads(
         g.grid.mesh.points(), wall->vertices, f,
-        rigid::to_vec3(rigid::earth_point_to_cfd(s.position_m, origin_cfd_)), cfd_to_body);
+        rigid::to_vec3(rigid::earth_point_to_cfd(s.position_m, origin_cfd_)),
+        coupling::cfd_to_body(s));
   }
 
   /// The surface moved rigidly: x = c(t) + R_rel (x0 - c_geometry), with R_rel the body's
@@ -207,6 +203,7 @@ class RigidParticipant final : public Participant {
 
  private:
   FlowParticipant* flow_;
+  std::string marker_;
   coupling::BodyLoads loads_;  ///< zero in free flight
   rigid::RigidBody body_;
   rigid::RigidIntegrator integrator_;

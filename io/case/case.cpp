@@ -340,6 +340,7 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     rg.euler_angles_deg = vec3(r["euler_angles_deg"].node()).value_or(Vec3{});
     rg.gravity_m_per_s2 = r["gravity_m_per_s2"].value_or(rg.gravity_m_per_s2);
     rg.write_surface = r["write_surface"].value_or(false);
+    rg.wall_marker = r["wall_marker"].value_or(std::string("store"));
     c.rigid = rg;
   }
   if (has.rom) c.rom = read_rom_spec(*doc["rom"].as_table(), folder, has.reference_model);

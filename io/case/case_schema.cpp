@@ -235,6 +235,10 @@ schema::Key make_case_schema() {
           .default_to(9.80665),
       boolean("write_surface", "Write the store's surface (the [geometry] store, coarse grid) "
               "moving with the body to store.pvd at every output step.").default_to(false),
+      string("wall_marker", "With a [flow]: the wall marker of the flow's grid that is the "
+             "body's surface (its pressure loads about the centre of mass drive the body; the "
+             "whole grid moves with it; position_m is the centre of mass in that grid's "
+             "coordinates).").default_to("store"),
     }),
     table("flow", "Compressible flow on the median dual: inviscid, laminar or RANS (paper "
           "section 2.2, docs/theory/flow-solver.md, viscous.md, turbulence.md). Steady: "

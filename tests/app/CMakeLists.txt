@@ -1,5 +1,5 @@
-mtsflow_add_test(test_app SOURCES test_cli.cpp test_rom_cli.cpp test_flow_cli.cpp test_coupled_cli.cpp
-  LIBS mtsflow_io_vtk mtsflow_io_hdf5 mtsflow_io_gmsh mtsflow_io_rom)
+mtsflow_add_test(test_app SOURCES test_cli.cpp test_rom_cli.cpp test_flow_cli.cpp test_coupled_cli.cpp test_rigid_flow_cli.cpp
+  LIBS mtsflow_io_vtk mtsflow_io_hdf5 mtsflow_io_gmsh mtsflow_io_rom mtsflow_rigid)
 target_compile_definitions(test_app PRIVATE MTSFLOW_EXE="$<TARGET_FILE:mtsflow>")
 add_dependencies(test_app mtsflow)
 find_package(VTK 9 REQUIRED COMPONENTS IOXML)
