@@ -14,7 +14,6 @@
 #include "engine/core/named_enum.hpp"
 #include "engine/flow/lusgs.hpp"
 #include "engine/flow/sgs.hpp"
-#include "engine/flow/turbulence_sa_residual.hpp"
 
 namespace mtsflow::flow {
 
@@ -111,7 +110,7 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
       viscosity(options.transport, freestream.p / (freestream.rho * gas.gas_constant_J_per_kg_K));
   if (is_turbulent(options.model)) {
     eddy_.resize(n);
-    sa_time_term_.resize(n);
+    time_term_.resize(n);
   }
   if (options.model == FlowModel::sst) {
     const auto positive = [](std::string_view key, double value, std::string_view what) {
@@ -132,15 +131,9 @@ FlowSolver::FlowSolver(const Gas& gas, const FlowGeometry& geometry, const Prim&
                                 options.turbulence_intensity, options.eddy_viscosity_ratio),
                  options.turbulence_sweeps);
   }
-  if (is_spalart_allmaras(options.model)) {
-    nu_tilde_inf_ = sa_farfield_nu_tilde(mu_inf / freestream.rho);
-    for (std::vector<double>* a : {&nu_tilde_, &rho_nu_tilde_, &sa_residual_, &sa_delta_,
-                                   &sa_diagonal_, &sa_outflow_, &sa_jacobian_})
-      a->resize(n);
-    grad_nu_tilde_.resize(n);
-    sa_edge_mass_.resize(edge_spectral_.size());
-    sa_edge_diffusion_.resize(edge_spectral_.size());
-  }
+  if (is_spalart_allmaras(options.model))
+    sa_.emplace(options.sa, geometry, sa_farfield_nu_tilde(mu_inf / freestream.rho),
+                options.model == FlowModel::sa, options.turbulence_sweeps);
   for (std::size_t m = 0; m < geometry.marker_kind.size(); ++m) {
     if (geometry.marker_kind[m] != BoundaryKind::no_slip_wall) continue;
     if (!viscous)
@@ -171,7 +164,7 @@ void FlowSolver::initialise(const Prim& w) {
   std::fill(u_.begin(), u_.end(), u);
   impose_strong_values();
   primitives();
-  std::fill(nu_tilde_.begin(), nu_tilde_.end(), nu_tilde_inf_);
+  if (sa_) sa_->initialise(w_);
   if (sst_) {
     vertex_viscosity(gas_, options_.transport, w_, viscosity_);
     sst_->initialise(w_, viscosity_);
@@ -189,9 +182,9 @@ void FlowSolver::set_primitive(std::span<const State5> w) {
 
 void FlowSolver::set_turbulence(std::span<const double> nu_tilde) {
   if (!turbulent()) throw std::logic_error("FlowSolver::set_turbulence: not a turbulence model");
-  if (nu_tilde.size() != nu_tilde_.size())
+  if (nu_tilde.size() != turbulence().size())  // SST: no nu~
     throw std::invalid_argument("FlowSolver::set_turbulence: one value per vertex expected");
-  std::copy(nu_tilde.begin(), nu_tilde.end(), nu_tilde_.begin());
+  if (sa_) sa_->set_nu_tilde(w_, nu_tilde);
   turbulence_from_primitive();
 }
 
@@ -199,6 +192,7 @@ void FlowSolver::set_wall_distance(std::vector<double> distance_m) {
   if (distance_m.size() != u_.size())
     throw std::invalid_argument("FlowSolver::set_wall_distance: one distance per vertex expected");
   wall_distance_ = std::move(distance_m);
+  if (sa_) sa_->set_wall_distance(wall_distance_);
   if (sst_) {
     sst_->set_wall_distance(wall_distance_);
     turbulence_from_primitive();
@@ -218,11 +212,9 @@ void FlowSolver::turbulence_from_primitive() {
   if (sst_) {
     vertex_viscosity(gas_, options_.transport, w_, viscosity_);
     sst_->follow_density(w_, viscosity_);
-    refresh_eddy_viscosity();
-    return;
+  } else {
+    sa_->follow_density(w_);
   }
-  for (mesh::Index v : no_slip_) nu_tilde_[static_cast<std::size_t>(v)] = 0.0;
-  for_vertices(u_.size(), [&](std::size_t v) { rho_nu_tilde_[v] = w_[v][0] * nu_tilde_[v]; });
   refresh_eddy_viscosity();
 }
 
@@ -230,17 +222,15 @@ void FlowSolver::refresh_eddy_viscosity() {
   vertex_viscosity(gas_, options_.transport, w_, viscosity_);
   if (sst_) {
     if (sst_->has_wall_distance()) {
-      sst_->eddy_viscosity(sst_context(), eddy_);
+      sst_->eddy_viscosity(turbulence_context(), eddy_);
     } else {  // before the wall distance is known: mu_t = rho k / omega
       for_vertices(u_.size(), [&](std::size_t v) {
         eddy_[v] = w_[v][0] * std::max(sst_->k()[v], 0.0) / sst_->omega()[v];
       });
     }
-    return;
+  } else {
+    sa_->eddy_viscosity(turbulence_context(), eddy_);
   }
-  for_vertices(u_.size(), [&](std::size_t v) {
-    eddy_[v] = sa_eddy_viscosity(options_.sa, w_[v][0], viscosity_[v], nu_tilde_[v]);
-  });
 }
 
 void FlowSolver::set_source(std::vector<State5> volume_source) {
@@ -432,10 +422,7 @@ void FlowSolver::begin_physical_step() {
   vol_nm1_.swap(vol_n_);
   u_n_ = u_;
   vol_n_ = volume;
-  if (is_spalart_allmaras(options_.model)) {
-    rho_nu_tilde_nm1_.swap(rho_nu_tilde_n_);
-    rho_nu_tilde_n_ = rho_nu_tilde_;
-  }
+  if (sa_) sa_->begin_physical_step();
   if (sst_) sst_->begin_physical_step();
   ++physical_steps_;
   const double dt = options_.physical_step_s;
@@ -580,49 +567,21 @@ void FlowSolver::update() {
   impose_strong_values();
 }
 
-SstContext FlowSolver::sst_context() const {
-  return {w_,   grad_,  viscosity_, &*gradient_, sa_time_term_, options_.time != TimeScheme::steady,
+TurbulenceContext FlowSolver::turbulence_context() const {
+  return {w_,   grad_,  viscosity_, &*gradient_, time_term_, options_.time != TimeScheme::steady,
           bdf_, vol_n_, vol_nm1_,   &lines_,     span_pairs_};
 }
 
 void FlowSolver::turbulence_residual() {
   if (!turbulent()) return;
   require_wall_distance();
-  if (sst_) {
-    if (options_.time != TimeScheme::steady && physical_steps_ == 0)
-      throw std::logic_error("FlowSolver: begin_physical_step() before the first iteration");
-    vertex_viscosity(gas_, options_.transport, w_, viscosity_);
-    sst_->residual(sst_context(), eddy_);
-    turbulence_norm_ = sst_->residual_norm_k();
-    return;
-  }
-  for_vertices(u_.size(), [&](std::size_t v) { nu_tilde_[v] = rho_nu_tilde_[v] / w_[v][0]; });
+  if (options_.time != TimeScheme::steady && physical_steps_ == 0)
+    throw std::logic_error("FlowSolver: begin_physical_step() before the first iteration");
   vertex_viscosity(gas_, options_.transport, w_, viscosity_);
-  gradient_->compute(std::span<const double>(nu_tilde_), std::span<Vec3>(grad_nu_tilde_));
-  const SaResidualInput in{
-      w_, grad_, viscosity_, nu_tilde_, grad_nu_tilde_, wall_distance_, nu_tilde_inf_};
-  const SaResidualOutput out{sa_residual_, sa_edge_mass_, sa_edge_diffusion_, sa_outflow_,
-                             sa_jacobian_};
-  add_sa_edge_fluxes(options_.sa, *geometry_, in, out);
-  add_sa_boundary_fluxes(*geometry_, in, out);
-  add_sa_sources(options_.sa, *geometry_, in, out);
-  const std::vector<double>& volume = geometry_->dual->volume;
-  if (options_.time != TimeScheme::steady) {
-    if (physical_steps_ == 0)
-      throw std::logic_error("FlowSolver: begin_physical_step() before the first iteration");
-    const bool second = bdf_[2] != 0.0;
-    for_vertices(u_.size(), [&](std::size_t v) {
-      double t = bdf_[0] * volume[v] * rho_nu_tilde_[v] + bdf_[1] * vol_n_[v] * rho_nu_tilde_n_[v];
-      if (second) t += bdf_[2] * vol_nm1_[v] * rho_nu_tilde_nm1_[v];
-      sa_residual_[v] += t;
-    });
-  }
-  for (mesh::Index v : no_slip_) sa_residual_[static_cast<std::size_t>(v)] = 0.0;
-  const double sum = deterministic_sum(u_.size(), [&](std::size_t v) {
-    const double x = sa_residual_[v] / volume[v];
-    return x * x;
-  });
-  turbulence_norm_ = std::sqrt(sum / static_cast<double>(u_.size()));
+  if (sst_)
+    sst_->residual(turbulence_context(), eddy_);
+  else
+    sa_->residual(turbulence_context());
 }
 
 void FlowSolver::turbulence_update() {
@@ -631,32 +590,15 @@ void FlowSolver::turbulence_update() {
   const std::vector<double>& volume = geometry_->dual->volume;
   const double c0 = options_.time == TimeScheme::steady ? 0.0 : bdf_[0];
   const double factor = 1.0 / options_.cfl;
-  for_vertices(u_.size(), [&](std::size_t v) {
-    sa_time_term_[v] = factor * spectral_sum_[v] + c0 * volume[v];
-  });
+  for_vertices(u_.size(),
+               [&](std::size_t v) { time_term_[v] = factor * spectral_sum_[v] + c0 * volume[v]; });
   if (sst_) {
-    sst_->update(sst_context(), eddy_);
+    sst_->update(turbulence_context(), eddy_);
     // quasi_2d: k and omega are tied, but mu_t also depends on the vertices' own strain rates.
     average_pairs<double>(span_pairs_, eddy_);
-    return;
+  } else {
+    sa_->update(turbulence_context(), eddy_);
   }
-  const SaResidualOutput coefficients{sa_residual_, sa_edge_mass_, sa_edge_diffusion_, sa_outflow_,
-                                      sa_jacobian_};
-  sa_implicit_diagonal(*geometry_, w_, sa_time_term_, coefficients, sa_diagonal_);
-  sa_implicit_solve(*geometry_,
-                    {w_, sa_residual_, sa_diagonal_, sa_edge_mass_, sa_edge_diffusion_, &lines_},
-                    sa_delta_, options_.turbulence_sweeps);
-  const bool clip = options_.model == FlowModel::sa;
-  for_vertices(u_.size(), [&](std::size_t v) {
-    const double x = rho_nu_tilde_[v] + sa_delta_[v];
-    rho_nu_tilde_[v] = clip ? std::max(x, 0.0) : x;
-  });
-  average_pairs<double>(span_pairs_, rho_nu_tilde_);  // quasi_2d (rho is already tied)
-  for (mesh::Index v : no_slip_) rho_nu_tilde_[static_cast<std::size_t>(v)] = 0.0;
-  for_vertices(u_.size(), [&](std::size_t v) {
-    nu_tilde_[v] = rho_nu_tilde_[v] / w_[v][0];
-    eddy_[v] = sa_eddy_viscosity(options_.sa, w_[v][0], viscosity_[v], nu_tilde_[v]);
-  });
 }
 
 double FlowSolver::residual_norm() const {

@@ -7,8 +7,9 @@
 //   after the boundary fluxes) -> turbulence residual -> turbulence update.
 // The turbulence model (Spalart-Allmaras, SA-neg, SST-2003) is loosely coupled: its equations
 // (rho nu~, or rho k and rho omega) are marched in the same pseudo time after the mean flow's
-// update, with the updated mean flow (docs/theory/turbulence.md sections 5 and 6,
-// turbulence_sa_residual.hpp, turbulence_sst_equations.hpp).
+// update, with the updated mean flow (docs/theory/turbulence.md sections 5 and 6); each model's
+// state and stages live in its own class (turbulence_sa_equations.hpp,
+// turbulence_sst_equations.hpp), called with the mean flow's view (TurbulenceContext).
 // The implicit scheme of the sweeps is chosen once at set-up: matrix-free LU-SGS (lusgs.hpp),
 // symmetric Gauss-Seidel with flux Jacobians (sgs.hpp), or its line-implicit form along the
 // lines of strong coupling from the no-slip walls (line_sgs.hpp).
@@ -28,6 +29,7 @@
 #include "engine/flow/sgs.hpp"
 #include "engine/flow/transport.hpp"
 #include "engine/flow/turbulence_sa.hpp"
+#include "engine/flow/turbulence_sa_equations.hpp"
 #include "engine/flow/turbulence_sst_equations.hpp"
 #include "engine/flow/vertex_loops.hpp"
 #include "engine/flow/viscous_residual.hpp"
@@ -176,20 +178,22 @@ class FlowSolver {
   /// energy and takes the wall's velocity (the grid's vertex velocity; adiabatic wall); a fixed
   /// vertex takes its state.
   void update();
-  /// Turbulence models only (no-ops otherwise): nu~ = (rho nu~) / rho at the updated mean flow,
-  /// mu at its temperatures, the gradient of nu~, then the residual of rho nu~ (convection,
-  /// diffusion, sources, far field; the BDF term in dual time), its rows of no-slip vertices
-  /// zeroed, and its norm. SST: the same for rho k and rho omega (SstEquations::residual).
+  /// Turbulence models only (no-ops otherwise): mu at the updated mean flow's temperatures, then
+  /// nu~ = (rho nu~) / rho, the gradient of nu~, the residual of rho nu~ (convection, diffusion,
+  /// sources, far field; the BDF term in dual time), its rows of no-slip vertices zeroed, and its
+  /// norm (SaEquations::residual). SST: the same for rho k and rho omega (SstEquations::residual).
   void turbulence_residual();
-  /// Turbulence models only: the scalar implicit diagonal (the mean flow's local time step),
-  /// the symmetric Gauss-Seidel sweeps, rho nu~ += delta (standard SA: clipped at 0; no-slip
-  /// vertices 0), then nu~ and mu_t. SST: SstEquations::update.
+  /// Turbulence models only: the mean flow's local time step V_i / dt_i, then the scalar implicit
+  /// diagonal, the symmetric Gauss-Seidel sweeps, rho nu~ += delta (standard SA: clipped at 0;
+  /// no-slip vertices 0), nu~ and mu_t (SaEquations::update). SST: SstEquations::update.
   void turbulence_update();
   /// RMS over vertices of the density residual per unit volume, R_rho,i / V_i.
   double residual_norm() const;
   /// RMS over vertices of the rho nu~ residual per unit volume of the last turbulence_residual()
   /// (kg/(m s^2); SST: of rho k, kg/(m s^3)); 0 for non-turbulent models.
-  double turbulence_residual_norm() const { return turbulence_norm_; }
+  double turbulence_residual_norm() const {
+    return sa_ ? sa_->residual_norm() : sst_ ? sst_->residual_norm_k() : 0.0;
+  }
 
   /// All stages in order; returns residual_norm() of the residual evaluated in this iteration.
   double iterate();
@@ -228,15 +232,19 @@ class FlowSolver {
   bool viscous() const { return options_.model != FlowModel::euler; }
   bool turbulent() const { return is_turbulent(options_.model); }
   /// nu~ per vertex (m^2/s; Spalart-Allmaras models, empty otherwise).
-  std::span<const double> turbulence() const { return nu_tilde_; }
+  std::span<const double> turbulence() const {
+    return sa_ ? sa_->nu_tilde() : std::span<const double>{};
+  }
   /// SST's equations (k, omega, F1 per vertex), or nullptr for the other models.
   const SstEquations* sst() const { return sst_ ? &*sst_ : nullptr; }
   /// mu_t per vertex (Pa s; turbulence models, empty otherwise).
   std::span<const double> eddy_viscosity() const { return eddy_; }
   /// The implicit diagonal D_i of rho nu~ of the last turbulence_update() (empty otherwise).
-  std::span<const double> turbulence_diagonal() const { return sa_diagonal_; }
+  std::span<const double> turbulence_diagonal() const {
+    return sa_ ? sa_->diagonal() : std::span<const double>{};
+  }
   /// nu~ of the free stream, 3 nu_inf (Spalart-Allmaras models; 0 otherwise).
-  double turbulence_farfield() const { return nu_tilde_inf_; }
+  double turbulence_farfield() const { return sa_ ? sa_->farfield() : 0.0; }
   std::span<const double> wall_distance() const { return wall_distance_; }
   /// The inputs of the viscous terms at the current state (viscous models; after an iteration's
   /// gradients and viscous_fluxes stages, or after refresh_viscous()).
@@ -252,9 +260,9 @@ class FlowSolver {
   /// The strong conditions on U (no-slip walls, fixed vertices).
   void impose_strong_values();
   /// Turbulence models: rho nu~ = rho nu~ per vertex (after U or nu~ changed), 0 at no-slip
-  /// vertices, then mu_t.
+  /// vertices (SST: rho k, rho omega and their wall values), then mu_t.
   void turbulence_from_primitive();
-  /// mu(T_i), then mu_t,i = sa_eddy_viscosity(rho_i, mu_i, nu~_i) (SST: from k, omega).
+  /// mu(T_i), then mu_t per vertex from nu~ (SST: from k, omega).
   void refresh_eddy_viscosity();
   void require_wall_distance() const;
   /// strong_symmetry, strong_slip_wall: the vertices of the strongly imposed planes and walls
@@ -263,8 +271,9 @@ class FlowSolver {
   /// quasi_2d: the vertex pairs across the span, from the symmetry vertices (InputError for a
   /// vertex without exactly one partner).
   void find_span_pairs();
-  /// SST: the mean flow's view for its stages (time_term_ filled by turbulence_update()).
-  SstContext sst_context() const;
+  /// Turbulence models: the mean flow's view for their stages (time_term_ filled by
+  /// turbulence_update()).
+  TurbulenceContext turbulence_context() const;
 
   Gas gas_;
   const FlowGeometry* geometry_;
@@ -303,14 +312,10 @@ class FlowSolver {
   bool first_order_ = false;     ///< set_first_order
   std::array<double, 3> bdf_{};  ///< c0, c1, c2 of the current physical step (over dt)
   // Turbulence models only (all empty otherwise).
-  double nu_tilde_inf_ = 0.0;
-  double turbulence_norm_ = 0.0;
-  std::vector<double> nu_tilde_, rho_nu_tilde_, eddy_, wall_distance_;
-  std::vector<Vec3> grad_nu_tilde_;
-  std::vector<double> sa_residual_, sa_delta_, sa_diagonal_, sa_time_term_;
-  std::vector<double> sa_edge_mass_, sa_edge_diffusion_, sa_outflow_, sa_jacobian_;
-  std::vector<double> rho_nu_tilde_n_, rho_nu_tilde_nm1_;  ///< dual time: levels n, n-1
-  std::optional<SstEquations> sst_;                        ///< SST only
+  std::vector<double> eddy_, wall_distance_;
+  std::vector<double> time_term_;    ///< V_i / dt_i (+ c0 V_i) of the turbulence update
+  std::optional<SaEquations> sa_;    ///< Spalart-Allmaras models only
+  std::optional<SstEquations> sst_;  ///< SST only
 };
 
 }  // namespace mtsflow::flow

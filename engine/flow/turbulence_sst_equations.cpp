@@ -86,7 +86,7 @@ void SstEquations::follow_density(std::span<const State5> w, std::span<const dou
 
 namespace {
 
-SstResidualInput input(const SstContext& ctx, std::span<const double> k,
+SstResidualInput input(const TurbulenceContext& ctx, std::span<const double> k,
                        std::span<const double> omega, std::span<const Vec3> grad_k,
                        std::span<const Vec3> grad_omega, std::span<const double> distance,
                        std::span<const double> f1, std::span<const double> eddy,
@@ -97,14 +97,14 @@ SstResidualInput input(const SstContext& ctx, std::span<const double> k,
 
 }  // namespace
 
-void SstEquations::eddy_viscosity(const SstContext& ctx, std::span<double> eddy) {
+void SstEquations::eddy_viscosity(const TurbulenceContext& ctx, std::span<double> eddy) {
   if (distance_.empty())
     throw std::logic_error("SstEquations: the wall distance is needed (set_wall_distance)");
   sst_vertex_terms(
       c_, input(ctx, k_, omega_, grad_k_, grad_omega_, distance_, f1_, eddy, farfield_), f1_, eddy);
 }
 
-void SstEquations::residual(const SstContext& ctx, std::span<double> eddy) {
+void SstEquations::residual(const TurbulenceContext& ctx, std::span<double> eddy) {
   if (distance_.empty())
     throw std::logic_error("SstEquations: the wall distance is needed (set_wall_distance)");
   const std::size_t n = ctx.w.size();
@@ -177,7 +177,7 @@ void SstEquations::throw_not_finite(const char* name, std::size_t v,
       distance_[v]));
 }
 
-void SstEquations::update(const SstContext& ctx, std::span<double> eddy) {
+void SstEquations::update(const TurbulenceContext& ctx, std::span<double> eddy) {
   const FlowGeometry& g = *geometry_;
   const auto solve = [&](std::vector<double>& residual, std::vector<double>& diffusion,
                          std::vector<double>& outflow, std::vector<double>& jacobian,

@@ -10,37 +10,15 @@
 // wall; the far field brings k_inf and omega_inf in (sst_freestream). Positivity: an update never
 // takes k or omega below a tenth of its previous value (a local under-relaxation that leaves
 // the steady state alone).
-#include <array>
 #include <span>
 #include <vector>
 
 #include "engine/flow/flow_geometry.hpp"
 #include "engine/flow/gas.hpp"
-#include "engine/flow/gradient.hpp"
+#include "engine/flow/turbulence_context.hpp"
 #include "engine/flow/turbulence_sst.hpp"
-#include "engine/flow/vertex_loops.hpp"
-#include "engine/mesh/implicit_lines.hpp"
 
 namespace mtsflow::flow {
-
-/// What a stage needs of the mean flow and its solver.
-struct SstContext {
-  std::span<const State5> w;          ///< primitive state per vertex (updated)
-  std::span<const Gradient5> grad;    ///< its gradients (of this iteration)
-  std::span<const double> viscosity;  ///< mu per vertex at w, Pa s
-  const GradientOperator* gradient = nullptr;
-  /// V_i / dt_i of the mean flow's local time step (+ c0 V_i in dual time), per vertex.
-  std::span<const double> time_term;
-  /// Dual time: c0, c1, c2 over dt and the dual volumes at levels n and n-1 (unsteady only).
-  bool unsteady = false;
-  std::array<double, 3> bdf{};
-  std::span<const double> volume_n, volume_nm1;
-  /// Line SGS's lines (the k and omega sweeps then run along them), or null.
-  const mesh::ImplicitLines* lines = nullptr;
-  /// Quasi-2-D: vertex pairs across the span whose rho k and rho omega are averaged after each
-  /// update (FlowSolver's quasi_2d), or empty.
-  std::span<const SpanPair> span_pairs;
-};
 
 class SstEquations {
  public:
@@ -58,13 +36,13 @@ class SstEquations {
   /// rho k, rho omega from k, omega at the density of w (after the mean flow was reset).
   void follow_density(std::span<const State5> w, std::span<const double> viscosity);
   /// mu_t per vertex at the current k, omega and the velocity gradient of `ctx`.
-  void eddy_viscosity(const SstContext& ctx, std::span<double> eddy);
+  void eddy_viscosity(const TurbulenceContext& ctx, std::span<double> eddy);
 
   /// k, omega at the updated density, the wall values, their gradients, F1 and mu_t, the two
   /// residuals (the BDF term in dual time), their no-slip rows zeroed, and the norm of k's.
-  void residual(const SstContext& ctx, std::span<double> eddy);
+  void residual(const TurbulenceContext& ctx, std::span<double> eddy);
   /// The implicit solves and the update (positivity kept), the wall values, then mu_t.
-  void update(const SstContext& ctx, std::span<double> eddy);
+  void update(const TurbulenceContext& ctx, std::span<double> eddy);
   /// Dual time: keeps rho k, rho omega as level n (and the previous level as n-1).
   void begin_physical_step();
 
