@@ -153,8 +153,11 @@ class StructureParticipant final : public Participant {
   }
 
   void finish() override {
-    plot_history(out_ / "history.csv", {"wing.xi_*"}, out_ / "wing_modes.png",
-                 out_ / "wing_modes_spectrum.png", "AGARD 445.6 free vibration in vacuum");
+    plot_history(
+        out_ / "history.csv", {"wing.xi_*"}, out_ / "wing_modes.png",
+        out_ / "wing_modes_spectrum.png",
+        flow_ ? (spec_.hold ? "AGARD 445.6 held in the flow" : "AGARD 445.6 coupled with the flow")
+              : "AGARD 445.6 free vibration in vacuum");
   }
 
  private:
