@@ -20,7 +20,7 @@ namespace mtsflow::app {
 
 flow::Transport transport(const io::FlowSpec& f) {
   flow::Transport t;
-  t.law = flow::parse_viscosity_law(f.viscosity_law, "flow.viscosity_law");
+  t.law = f.viscosity_law;
   t.viscosity_ref_pa_s = f.viscosity_pa_s;
   t.prandtl = f.prandtl;
   t.prandtl_turbulent = f.prandtl_turbulent;
@@ -38,31 +38,26 @@ flow::Prim freestream(const flow::Gas& gas, const io::FlowSpec& f) {
 
 flow::SolverOptions solver_options(const io::FlowSpec& f) {
   flow::SolverOptions o;
-  o.model = flow::parse_flow_model(f.model, "flow.model");
+  o.model = f.model;
   o.transport = transport(f);
   o.turbulence_sweeps = f.turbulence_sweeps;
   o.turbulence_intensity = f.turbulence_intensity;
   o.eddy_viscosity_ratio = f.eddy_viscosity_ratio;
-  o.residual.scheme = flow::parse_flux_scheme(f.flux, "flow.flux");
+  o.residual.scheme = f.flux;
   o.residual.parameters.ausm_up_mach_inf = f.mach;
   o.residual.parameters.roe_low_mach_fix = f.roe_low_mach_fix;
   o.residual.muscl_kappa = f.muscl_kappa;
   o.second_order = f.second_order;
-  o.gradient = f.gradient == "green_gauss" ? flow::GradientKind::green_gauss
-                                           : flow::GradientKind::least_squares;
-  o.gradient_weighting = f.gradient == "unweighted_least_squares"
-                             ? flow::LsqWeighting::unweighted
-                             : flow::LsqWeighting::inverse_distance_squared;
-  o.limiter.kind = f.limiter == "none"              ? flow::LimiterKind::none
-                   : f.limiter == "barth_jespersen" ? flow::LimiterKind::barth_jespersen
-                                                    : flow::LimiterKind::venkatakrishnan;
+  o.gradient = f.gradient.kind;
+  o.gradient_weighting = f.gradient.weighting;
+  o.limiter.kind = f.limiter;
   o.limiter.venkat_k = f.venkat_k;
   o.limiter.venkat_range_fraction = f.venkat_range_fraction;
   o.cfl = f.cfl_start;
   o.omega = f.lusgs_omega;
-  o.implicit = flow::parse_implicit_scheme(f.implicit, "flow.implicit");
-  o.strong_symmetry = f.symmetry == "strong";
-  o.strong_slip_wall = f.slip_wall == "strong";
+  o.implicit = f.implicit;
+  o.strong_symmetry = f.strong_symmetry;
+  o.strong_slip_wall = f.strong_slip_wall;
   o.quasi_2d = f.quasi_2d;
   o.sgs_sweeps = f.sgs_sweeps;
   o.line_interior = f.line_interior;
@@ -93,8 +88,7 @@ flow::FlowGeometry flow_geometry(const io::Case& c, const PreparedGrid& g) {
   flow::FlowGeometry geometry =
       flow::make_flow_geometry(g.grid.mesh.points(), g.dual, [&](const std::string& name) {
         for (const io::FlowSpec::Boundary& b : f.boundary)
-          if (b.marker == name)
-            return flow::parse_boundary_kind(b.kind, c.file.string() + ": [[flow.boundary]] kind");
+          if (b.marker == name) return b.kind;
         throw InputError(
             fmt::format("{}: marker '{}' of grid '{}' has no [[flow.boundary]] entry "
                         "(give it kind = \"farfield\", \"slip_wall\" or \"symmetry\")",
@@ -116,7 +110,7 @@ std::vector<double> wall_distances(const io::Case& c, const PreparedGrid& g,
     throw InputError(
         fmt::format("{}: flow.model = \"{}\" needs a no_slip_wall marker on grid "
                     "'{}' (the turbulence model's wall distance), found none",
-                    c.file.string(), c.flow->model, g.grid.name));
+                    c.file.string(), flow::flow_model_name(c.flow->model), g.grid.name));
   const motion::WallDistance distance(wall.points_m, wall.triangles);
   std::vector<double> d(g.grid.mesh.points().size());
   distance.compute(g.grid.mesh.points(), d);

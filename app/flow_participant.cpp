@@ -21,8 +21,8 @@ namespace {
 flow::SolverOptions options_of(const io::Case& c) {
   const io::FlowSpec& spec = *c.flow;
   flow::SolverOptions o = solver_options(spec);
-  if (spec.mode == "unsteady") {
-    o.time = spec.time_scheme == "bdf1" ? flow::TimeScheme::bdf1 : flow::TimeScheme::bdf2;
+  if (spec.mode == io::FlowMode::unsteady) {
+    o.time = spec.time_scheme;
     o.physical_step_s = c.step_s;
     o.cfl = spec.cfl;
   }
@@ -72,7 +72,7 @@ class FlowRun final : public FlowParticipant {
   const PreparedGrid& grid() const override { return g_; }
   const flow::FlowSolver& solver() const override { return solver_; }
   double freestream_pressure_pa() const override { return inf_.p; }
-  bool steady() const override { return spec_.mode == "steady"; }
+  bool steady() const override { return spec_.mode == io::FlowMode::steady; }
 
   // --- Participant -----------------------------------------------------------------------------
   std::vector<io::Column> columns() const override {
@@ -192,8 +192,9 @@ void FlowRun::start() {
         "{}, alpha = {} deg, p = {:.6g} Pa, {}, {} {} order, {}",
         g_.grid.name, geometry_.vertex_count(), g_.dual.edges.size(),
         geometry_.edge_colours.colour_count(), geometry_.vertex_colours.colour_count(), spec_.mach,
-        spec_.angle_of_attack_deg, inf_.p, spec_.model, spec_.flux,
-        spec_.second_order ? "second" : "first", spec_.implicit);
+        spec_.angle_of_attack_deg, inf_.p, flow::flow_model_name(spec_.model),
+        flow::flux_scheme_name(spec_.flux), spec_.second_order ? "second" : "first",
+        flow::implicit_scheme_name(spec_.implicit));
     last_good_.assign(solver_.primitive().begin(), solver_.primitive().end());
     progress_ = std::make_unique<Progress>("steady flow", spec_.max_iterations, "iterations");
     return;
@@ -201,11 +202,11 @@ void FlowRun::start() {
   moving_->start();
   if (moving_->moving()) take_face_speeds();
   solver_.geometry_changed();
-  if (spec_.initial == "steady") initial_steady_state();
+  if (spec_.initial == io::InitialState::steady) initial_steady_state();
   spdlog::info(
       "unsteady flow on '{}': {} vertices, {} steps of {} s ({}), {} grid, up to {} "
       "inner iterations or {} orders per step",
-      g_.grid.name, geometry_.vertex_count(), c_.steps, c_.step_s, spec_.time_scheme,
+      g_.grid.name, geometry_.vertex_count(), c_.steps, c_.step_s, io::to_string(spec_.time_scheme),
       moving_->moving() ? "moving" : "fixed", spec_.inner_iterations, spec_.inner_orders);
   coefficients_ = wall_coefficients(spec_, g_, geometry_, solver_, inf_);
 }

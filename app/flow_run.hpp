@@ -83,7 +83,7 @@ flow::SolverOptions solver_options(const io::FlowSpec& f);
 /// True when the limiter is to be frozen at some drop: second order with a limiter and a
 /// positive limiter_freeze_orders.
 inline bool freezes_limiter(const io::FlowSpec& f) {
-  return f.second_order && f.limiter != "none" && f.limiter_freeze_orders > 0.0;
+  return f.second_order && f.limiter != flow::LimiterKind::none && f.limiter_freeze_orders > 0.0;
 }
 /// The steady CFL number of iteration `it` (from 1): cfl_start growing geometrically to cfl over
 /// cfl_ramp_iterations.

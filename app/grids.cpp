@@ -136,7 +136,8 @@ std::vector<PreparedGrid> build_grids(const io::Case& c, const std::filesystem::
     const std::string source = spec.mesh.source == io::MeshSource::file
                                    ? spec.mesh.file.string()
                                    : c.file.string() + ": grid '" + spec.name + "'";
-    PreparedGrid g = prepare_grid(std::move(m), source, c.flow && c.flow->model == "sst");
+    PreparedGrid g =
+        prepare_grid(std::move(m), source, c.flow && c.flow->model == flow::FlowModel::sst);
     g.grid.name = spec.name;
     g.grid.motion = spec.motion;
     g.grid.rigid = spec.rigid;

@@ -54,7 +54,7 @@ Participants make_participants(const io::Case& c, std::vector<PreparedGrid>& gri
   Participants participants;
   FlowParticipant* flow = nullptr;
   if (c.flow) {
-    if (c.flow->mode == "steady" && (c.structure || c.rigid))
+    if (c.flow->mode == io::FlowMode::steady && (c.structure || c.rigid))
       throw InputError(c.file.string() +
                        ": a steady [flow] runs on fixed grids, without [structure] or [rigid] "
                        "(the static aeroelastic solve is not available yet); use mode = "
@@ -79,7 +79,7 @@ Participants make_participants(const io::Case& c, std::vector<PreparedGrid>& gri
 int run_command(const std::filesystem::path& case_file, const GlobalOptions& options) {
   const io::Case c = io::load_case(case_file);
   const std::filesystem::path out = output_folder(c, options);
-  const bool steady = c.flow && c.flow->mode == "steady";
+  const bool steady = c.flow && c.flow->mode == io::FlowMode::steady;
   // One clock for the run: a steady flow is one step (its pseudo-time loop is the run).
   const std::int64_t steps = steady ? 1 : c.steps;
   coupling::Clock clock{0, 0.0, c.step_s};

@@ -8,8 +8,20 @@
 #include <string>
 
 #include "engine/core/error.hpp"
+#include "engine/core/named_enum.hpp"
 
 namespace mtsflow::flow {
+
+std::string_view gradient_method_name(GradientMethod method) {
+  if (method.kind == GradientKind::green_gauss) return "green_gauss";
+  return method.weighting == LsqWeighting::unweighted ? "unweighted_least_squares"
+                                                      : "least_squares";
+}
+
+GradientMethod parse_gradient_method(std::string_view name, std::string_view key) {
+  return parse_named(name, all_gradient_methods, gradient_method_name, key, "gradient method");
+}
+
 namespace {
 
 using mesh::Index;

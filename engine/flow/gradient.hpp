@@ -25,6 +25,7 @@
 // order: race-free and bitwise independent of the number of threads.
 #include <array>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/vec3.hpp"
@@ -39,6 +40,25 @@ using Gradient5 = std::array<Vec3, 5>;
 
 enum class GradientKind { green_gauss, least_squares };
 enum class LsqWeighting { inverse_distance_squared, unweighted };
+
+/// A gradient method of the case file: its kind and, for least squares, its weighting (Green-Gauss
+/// keeps the default weighting, which it does not use).
+struct GradientMethod {
+  GradientKind kind = GradientKind::least_squares;
+  LsqWeighting weighting = LsqWeighting::inverse_distance_squared;
+  friend constexpr bool operator==(const GradientMethod&, const GradientMethod&) = default;
+};
+
+inline constexpr std::array<GradientMethod, 3> all_gradient_methods = {{
+    {GradientKind::least_squares, LsqWeighting::inverse_distance_squared},
+    {GradientKind::least_squares, LsqWeighting::unweighted},
+    {GradientKind::green_gauss, LsqWeighting::inverse_distance_squared},
+}};
+
+/// The case-file name: "least_squares", "unweighted_least_squares", "green_gauss".
+std::string_view gradient_method_name(GradientMethod method);
+/// The method of a case-file name; InputError naming `key`, the value and the accepted names.
+GradientMethod parse_gradient_method(std::string_view name, std::string_view key = "flow.gradient");
 
 /// A gradient operator on one grid, its method chosen once. It keeps views of the vertex graph,
 /// the dual and the points, which must outlive it, and caches 1/(2 V_i) (Green-Gauss) or R_i^-1

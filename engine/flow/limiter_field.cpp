@@ -11,9 +11,27 @@
 #include <utility>
 
 #include "engine/core/error.hpp"
+#include "engine/core/named_enum.hpp"
 #include "engine/flow/limiter.hpp"
 
 namespace mtsflow::flow {
+
+std::string_view limiter_kind_name(LimiterKind kind) {
+  switch (kind) {
+    case LimiterKind::none:
+      return "none";
+    case LimiterKind::barth_jespersen:
+      return "barth_jespersen";
+    case LimiterKind::venkatakrishnan:
+      return "venkatakrishnan";
+  }
+  return "unknown";
+}
+
+LimiterKind parse_limiter_kind(std::string_view name, std::string_view key) {
+  return parse_named(name, all_limiter_kinds, limiter_kind_name, key, "limiter");
+}
+
 namespace {
 
 using mesh::Index;

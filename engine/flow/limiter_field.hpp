@@ -15,7 +15,9 @@
 //
 // compute() is a parallel loop over vertices, each gathering over its own row in a fixed order:
 // bitwise independent of the number of threads.
+#include <array>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "engine/flow/gas.hpp"
@@ -26,6 +28,14 @@
 namespace mtsflow::flow {
 
 enum class LimiterKind { none, barth_jespersen, venkatakrishnan };
+
+inline constexpr std::array<LimiterKind, 3> all_limiter_kinds = {
+    LimiterKind::venkatakrishnan, LimiterKind::barth_jespersen, LimiterKind::none};
+
+/// The case-file name: "venkatakrishnan", "barth_jespersen", "none".
+std::string_view limiter_kind_name(LimiterKind kind);
+/// The limiter of a case-file name; InputError naming `key`, the value and the accepted names.
+LimiterKind parse_limiter_kind(std::string_view name, std::string_view key = "flow.limiter");
 
 struct LimiterParameters {
   LimiterKind kind = LimiterKind::venkatakrishnan;

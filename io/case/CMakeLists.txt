@@ -8,7 +8,8 @@ add_library(mtsflow_io_case
   case.cpp
   case_rom.cpp
 )
-target_link_libraries(mtsflow_io_case PUBLIC mtsflow_engine tomlplusplus::tomlplusplus
+# mtsflow_flow: FlowSpec holds the flow options as the engine's enumerations, parsed by its names.
+target_link_libraries(mtsflow_io_case PUBLIC mtsflow_engine mtsflow_flow tomlplusplus::tomlplusplus
                       PRIVATE mtsflow_options)
 
 # Regenerates the reference part of docs/case-format.md from the schema.

@@ -26,6 +26,23 @@ E lookup(const std::array<NamedValue<E>, N>& table, const std::string& name, E f
   return fallback;
 }
 
+template <class E, std::size_t N>
+std::string_view name_in(const std::array<NamedValue<E>, N>& table, E value) {
+  for (const auto& [name, v] : table) {
+    if (v == value) return name;
+  }
+  return "?";
+}
+
+/// The value of [flow]'s `key` named in the case file, parsed once by `parse` (the engine's parser
+/// of that option, whose names the schema allows: after validation it cannot fail); `value`
+/// unchanged when the key is absent (a key that does not apply).
+template <class T, class Parse>
+void read_named(toml::node_view<const toml::node> flow, const std::string& key, T& value,
+                Parse parse) {
+  if (const auto name = flow[key].value<std::string>()) value = parse(*name, "flow." + key);
+}
+
 std::optional<Vec3> vec3(const toml::node* node) {
   const auto* arr = node ? node->as_array() : nullptr;
   if (!arr || arr->size() != 3) return std::nullopt;
@@ -352,33 +369,36 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     fl.temperature_K = f["temperature_K"].value_or(fl.temperature_K);
     fl.reynolds_number = f["reynolds_number"].value_or(0.0);
     fl.reynolds_length_m = f["reynolds_length_m"].value_or(fl.reynolds_length_m);
-    fl.model = f["model"].value_or(fl.model);
-    fl.viscosity_law = f["viscosity_law"].value_or(fl.viscosity_law);
+    read_named(f, "model", fl.model, flow::parse_flow_model);
+    read_named(f, "viscosity_law", fl.viscosity_law, flow::parse_viscosity_law);
     fl.viscosity_pa_s = f["viscosity_pa_s"].value_or(fl.viscosity_pa_s);
     fl.prandtl = f["prandtl"].value_or(fl.prandtl);
     fl.prandtl_turbulent = f["prandtl_turbulent"].value_or(fl.prandtl_turbulent);
     fl.turbulence_sweeps = static_cast<int>(f["turbulence_sweeps"].value_or(std::int64_t{1}));
     fl.turbulence_intensity = f["turbulence_intensity"].value_or(fl.turbulence_intensity);
     fl.eddy_viscosity_ratio = f["eddy_viscosity_ratio"].value_or(fl.eddy_viscosity_ratio);
-    fl.flux = f["flux"].value_or(fl.flux);
+    read_named(f, "flux", fl.flux, flow::parse_flux_scheme);
     fl.second_order = f["second_order"].value_or(true);
     fl.muscl_kappa = f["muscl_kappa"].value_or(fl.muscl_kappa);
     fl.first_order_iterations = f["first_order_iterations"].value_or(fl.first_order_iterations);
     fl.roe_low_mach_fix = f["roe_low_mach_fix"].value_or(false);
-    fl.gradient = f["gradient"].value_or(fl.gradient);
-    fl.limiter = f["limiter"].value_or(fl.limiter);
+    read_named(f, "gradient", fl.gradient, flow::parse_gradient_method);
+    read_named(f, "limiter", fl.limiter, flow::parse_limiter_kind);
     fl.venkat_k = f["venkat_k"].value_or(fl.venkat_k);
     fl.venkat_range_fraction = f["venkat_range_fraction"].value_or(fl.venkat_range_fraction);
     fl.cfl = f["cfl"].value_or(fl.cfl);
     fl.cfl_start = f["cfl_start"].value_or(fl.cfl_start);
     fl.cfl_ramp_iterations = f["cfl_ramp_iterations"].value_or(fl.cfl_ramp_iterations);
     fl.lusgs_omega = f["lusgs_omega"].value_or(fl.lusgs_omega);
-    fl.implicit = f["implicit"].value_or(fl.implicit);
-    fl.symmetry = f["symmetry"].value_or(fl.symmetry);
-    fl.slip_wall = f["slip_wall"].value_or(fl.slip_wall);
+    read_named(f, "implicit", fl.implicit, flow::parse_implicit_scheme);
+    fl.strong_symmetry =
+        lookup(imposition_names, f["symmetry"].value_or(std::string()), fl.strong_symmetry);
+    fl.strong_slip_wall =
+        lookup(imposition_names, f["slip_wall"].value_or(std::string()), fl.strong_slip_wall);
     fl.quasi_2d = f["quasi_2d"].value_or(fl.quasi_2d);
-    fl.mode = f["mode"].value_or(fl.mode);
-    fl.time_scheme = f["time_scheme"].value_or(fl.time_scheme);
+    fl.mode = lookup(flow_mode_names, f["mode"].value_or(std::string()), fl.mode);
+    fl.time_scheme =
+        lookup(time_scheme_names, f["time_scheme"].value_or(std::string()), fl.time_scheme);
     fl.inner_iterations = static_cast<int>(f["inner_iterations"].value_or(std::int64_t{50}));
     fl.inner_orders = f["inner_orders"].value_or(fl.inner_orders);
     fl.sgs_sweeps = static_cast<int>(f["sgs_sweeps"].value_or(std::int64_t{1}));
@@ -386,17 +406,21 @@ Case read_case(const toml::table& doc, const fs::path& file, const fs::path& fol
     fl.max_iterations = f["max_iterations"].value_or(fl.max_iterations);
     fl.residual_orders = f["residual_orders"].value_or(fl.residual_orders);
     fl.limiter_freeze_orders = f["limiter_freeze_orders"].value_or(0.0);
-    fl.initial = f["initial"].value_or(fl.initial);
+    fl.initial = lookup(initial_state_names, f["initial"].value_or(std::string()), fl.initial);
     fl.initial_iterations = f["initial_iterations"].value_or(fl.initial_iterations);
     fl.initial_orders = f["initial_orders"].value_or(fl.initial_orders);
     fl.reference_area_m2 = f["reference_area_m2"].value_or(1.0);
     fl.reference_length_m = f["reference_length_m"].value_or(1.0);
     fl.moment_centre_m = vec3(f["moment_centre_m"].node()).value_or(Vec3{});
     if (const auto* b = f["boundary"].as_array())
-      for (const toml::node& e : *b)
-        fl.boundary.push_back({(*e.as_table())["marker"].value_or(std::string()),
-                               (*e.as_table())["kind"].value_or(std::string()),
-                               (*e.as_table())["pressure_pa"].value_or(0.0)});
+      for (std::size_t i = 0; i < b->size(); ++i) {
+        const toml::table& e = *(*b)[i].as_table();
+        fl.boundary.push_back(
+            {e["marker"].value_or(std::string()),
+             flow::parse_boundary_kind(e["kind"].value_or(std::string()),
+                                       "flow.boundary[" + std::to_string(i) + "].kind"),
+             e["pressure_pa"].value_or(0.0)});
+      }
     c.flow = fl;
   }
   return c;
@@ -411,17 +435,23 @@ fs::path folder_of(const fs::path& file) {
 }  // namespace
 
 std::string_view to_string(MeshSource source) {
-  for (const auto& [name, value] : mesh_source_names) {
-    if (value == source) return name;
-  }
-  return "?";
+  return name_in(mesh_source_names, source);
 }
 
 std::string_view to_string(mesh::MotionKind kind) {
-  for (const auto& [name, value] : motion_kind_names) {
-    if (value == kind) return name;
-  }
-  return "?";
+  return name_in(motion_kind_names, kind);
+}
+
+std::string_view to_string(FlowMode mode) {
+  return name_in(flow_mode_names, mode);
+}
+
+std::string_view to_string(flow::TimeScheme scheme) {
+  return name_in(time_scheme_names, scheme);
+}
+
+std::string_view to_string(InitialState state) {
+  return name_in(initial_state_names, state);
 }
 
 Case parse_case(std::string_view toml_text, const fs::path& file_for_messages) {

@@ -11,6 +11,12 @@
 #include <vector>
 
 #include "engine/core/vec3.hpp"
+#include "engine/flow/flow_geometry.hpp"  // BoundaryKind
+#include "engine/flow/flow_solver.hpp"    // FlowModel, ImplicitScheme, TimeScheme
+#include "engine/flow/flux_scheme.hpp"
+#include "engine/flow/gradient.hpp"       // GradientMethod
+#include "engine/flow/limiter_field.hpp"  // LimiterKind
+#include "engine/flow/transport.hpp"      // ViscosityLaw
 #include "engine/mesh/box_mesh.hpp"
 #include "engine/mesh/domain.hpp"
 #include "io/gmsh/gmsh_generate.hpp"  // the quasi-2-D grids' parameter structs (no Gmsh types)
@@ -97,27 +103,37 @@ struct GeometrySpec {
   double boundary_layer_growth = 1.2;
 };
 
-/// [flow]: the flow solver's free stream, numerics and boundary conditions.
+/// [flow] mode: a steady solve, or unsteady flow by dual time stepping over the case's steps.
+enum class FlowMode { steady, unsteady };
+
+/// [flow] initial: the state an unsteady run starts from, the free stream or the steady flow.
+enum class InitialState { freestream, steady };
+
+/// [flow]: the flow solver's free stream, numerics and boundary conditions. The options picked by
+/// name in the case file are read into typed values (the names: case_schema.hpp, engine/flow).
 struct FlowSpec {
   double mach = 0.5, angle_of_attack_deg = 0.0, sideslip_deg = 0.0;
   double pressure_pa = 101325.0, temperature_K = 288.15;
   /// When positive, the free-stream pressure follows from Re = rho V L / mu(T) (pressure_pa is
   /// then not given).
   double reynolds_number = 0.0, reynolds_length_m = 1.0;
-  std::string model = "euler";               ///< "euler", "laminar", "sa", "sa_neg", "sst"
-  std::string viscosity_law = "sutherland";  ///< "sutherland", "constant"
-  double viscosity_pa_s = 1.716e-5;          ///< constant law: mu; Sutherland: mu_ref at 273.15 K
+  flow::FlowModel model = flow::FlowModel::euler;
+  flow::ViscosityLaw viscosity_law = flow::ViscosityLaw::sutherland;
+  double viscosity_pa_s = 1.716e-5;  ///< constant law: mu; Sutherland: mu_ref at 273.15 K
   double prandtl = 0.72;
   double prandtl_turbulent = 0.9;       ///< turbulent models
   int turbulence_sweeps = 1;            ///< turbulent models: sweeps per equation and iteration
   double turbulence_intensity = 0.001;  ///< SST: free-stream I (a fraction)
   double eddy_viscosity_ratio = 0.01;   ///< SST: free-stream mu_t / mu
-  std::string flux = "roe", gradient = "least_squares", limiter = "venkatakrishnan";
-  std::string implicit = "lusgs";
-  std::string symmetry = "weak";   ///< "weak", "strong"
-  std::string slip_wall = "weak";  ///< "weak", "strong"
+  flow::FluxScheme flux = flow::FluxScheme::roe;
+  flow::GradientMethod gradient;  ///< least squares with 1 / |d|^2 weights
+  flow::LimiterKind limiter = flow::LimiterKind::venkatakrishnan;
+  flow::ImplicitScheme implicit = flow::ImplicitScheme::lusgs;
+  bool strong_symmetry = false;   ///< symmetry = "strong" (else "weak")
+  bool strong_slip_wall = false;  ///< slip_wall = "strong" (else "weak")
   bool quasi_2d = false;
-  std::string mode = "steady", time_scheme = "bdf2";
+  FlowMode mode = FlowMode::steady;
+  flow::TimeScheme time_scheme = flow::TimeScheme::bdf2;  ///< unsteady: bdf1 or bdf2
   int inner_iterations = 50;
   double inner_orders = 3.0;
   int sgs_sweeps = 1;
@@ -131,15 +147,16 @@ struct FlowSpec {
   std::int64_t cfl_ramp_iterations = 50, max_iterations = 2000;
   double residual_orders = 8.0;
   double limiter_freeze_orders = 0.0;  ///< freeze the limiter after this drop; 0: never
-  /// Unsteady: the initial state, "freestream" or "steady" (a steady solve on the grid at t = 0
-  /// of up to initial_iterations, until the residual has dropped initial_orders).
-  std::string initial = "freestream";
+  /// Unsteady: the initial state, the free stream or the steady flow (a steady solve on the grid
+  /// at t = 0 of up to initial_iterations, until the residual has dropped initial_orders).
+  InitialState initial = InitialState::freestream;
   std::int64_t initial_iterations = 2000;
   double initial_orders = 6.0;
   double reference_area_m2 = 1.0, reference_length_m = 1.0;
   Vec3 moment_centre_m;
   struct Boundary {
-    std::string marker, kind;
+    std::string marker;
+    flow::BoundaryKind kind = flow::BoundaryKind::farfield;
     double pressure_pa = 0.0;  ///< pressure_outlet: its static pressure; 0: the free stream's
   };
   std::vector<Boundary> boundary;
@@ -211,5 +228,10 @@ Case parse_case(std::string_view toml_text, const std::filesystem::path& file_fo
 std::string_view to_string(MeshSource source);
 /// The case-file name of a motion kind ("fixed", "rigid", "pitch", "deform").
 std::string_view to_string(mesh::MotionKind kind);
+/// The case-file names of [flow]'s mode ("steady", "unsteady"), time scheme ("bdf1", "bdf2") and
+/// initial state ("freestream", "steady").
+std::string_view to_string(FlowMode mode);
+std::string_view to_string(flow::TimeScheme scheme);
+std::string_view to_string(InitialState state);
 
 }  // namespace mtsflow::io

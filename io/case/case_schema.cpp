@@ -16,6 +16,22 @@ std::vector<std::string> names(const std::array<NamedValue<E>, N>& table) {
   return out;
 }
 
+/// The case-file names of an engine enumeration: name_of of each of `all`, in its order.
+template <class Range, class NameOf>
+std::vector<std::string> names(const Range& all, NameOf name_of) {
+  std::vector<std::string> out;
+  for (const auto value : all) out.emplace_back(name_of(value));
+  return out;
+}
+
+/// [[flow.boundary]] kind: every flow::BoundaryKind but interface, which no case file sets.
+std::vector<std::string> boundary_kind_names() {
+  std::vector<std::string> out;
+  for (const flow::BoundaryKind kind : flow::all_boundary_kinds)
+    if (kind != flow::BoundaryKind::interface) out.emplace_back(flow::boundary_kind_name(kind));
+  return out;
+}
+
 schema::Key make_case_schema() {
   using namespace schema;
   const std::vector<std::string> box{"structured_box", "gmsh_box"};
@@ -241,10 +257,10 @@ schema::Key make_case_schema() {
           "pseudo-time iterations with local time steps until the residual has dropped "
           "`residual_orders` or `max_iterations` are done. Unsteady: dual time stepping. The "
           "flow is solved on the case's first grid.", {
-      one_of("mode", {"steady", "unsteady"}, "Steady flow, or unsteady flow by dual time "
+      one_of("mode", names(flow_mode_names), "Steady flow, or unsteady flow by dual time "
              "stepping over the case's [time] steps (the first grid moving with its motion).")
           .default_to("steady"),
-      one_of("time_scheme", {"bdf2", "bdf1"}, "Physical time scheme of unsteady flow.")
+      one_of("time_scheme", names(time_scheme_names), "Physical time scheme of unsteady flow.")
           .default_to("bdf2").when("mode", {"unsteady"}),
       integer("inner_iterations", "", "Pseudo-time iterations per physical step at most.")
           .at_least(1).default_to(std::int64_t{50}).when("mode", {"unsteady"}),
@@ -264,14 +280,15 @@ schema::Key make_case_schema() {
                "pressure_pa must not be given.").above(0.0),
       floating("reynolds_length_m", "m", "Reference length of reynolds_number.").above(0.0)
           .default_to(1.0),
-      one_of("model", {"euler", "laminar", "sa", "sa_neg", "sst"}, "Equations: Euler, the "
-             "laminar Navier-Stokes equations (docs/theory/viscous.md), or the Reynolds-averaged "
-             "ones with the Spalart-Allmaras model, standard or its negative-nu~ variant, or "
-             "Menter's SST-2003 model (docs/theory/turbulence.md; the wall distance is that of "
-             "the no-slip walls).")
+      one_of("model", names(flow::all_flow_models, flow::flow_model_name),
+             "Equations: Euler, the laminar Navier-Stokes equations (docs/theory/viscous.md), or "
+             "the Reynolds-averaged ones with the Spalart-Allmaras model, standard or its "
+             "negative-nu~ variant, or Menter's SST-2003 model (docs/theory/turbulence.md; the "
+             "wall distance is that of the no-slip walls).")
           .default_to("euler"),
-      one_of("viscosity_law", {"sutherland", "constant"}, "Dynamic viscosity: Sutherland's "
-             "law mu_ref (T / 273.15 K)^1.5 (273.15 K + 110.4 K) / (T + 110.4 K), or constant.")
+      one_of("viscosity_law", names(flow::all_viscosity_laws, flow::viscosity_law_name),
+             "Dynamic viscosity: Sutherland's law mu_ref (T / 273.15 K)^1.5 (273.15 K + 110.4 K) "
+             "/ (T + 110.4 K), or constant.")
           .default_to("sutherland").when("model", {"laminar", "sa", "sa_neg", "sst"}),
       floating("viscosity_pa_s", "Pa s", "The constant viscosity, or Sutherland's mu_ref at "
                "273.15 K.").above(0.0).default_to(1.716e-5)
@@ -289,7 +306,7 @@ schema::Key make_case_schema() {
       floating("eddy_viscosity_ratio", "", "SST: free-stream eddy-viscosity ratio mu_t / mu; "
                "omega_inf = rho k_inf / (mu ratio).").above(0.0).default_to(0.01)
           .when("model", {"sst"}),
-      one_of("flux", {"roe", "steger_warming", "van_leer", "ausm_plus", "ausm_plus_up"},
+      one_of("flux", names(flow::all_flux_schemes, flow::flux_scheme_name),
              "Inviscid flux scheme.").default_to("roe"),
       boolean("roe_low_mach_fix", "Roe: Rieper's low-Mach fix (the acoustic waves' normal "
               "velocity jump scaled by min(1, local Mach number); docs/theory/flow-numerics.md)."
@@ -302,11 +319,12 @@ schema::Key make_case_schema() {
       integer("first_order_iterations", "", "Second order: the first this many iterations of a "
               "steady run (or of the initial steady solve of an unsteady one) are first order, "
               "for a robust start.").in_range(0, 1e9).default_to(std::int64_t{0}),
-      one_of("gradient", {"least_squares", "unweighted_least_squares", "green_gauss"},
+      one_of("gradient", names(flow::all_gradient_methods, flow::gradient_method_name),
              "Gradient method (least_squares: weights 1 / |d|^2 on the neighbour offsets d; "
              "unweighted_least_squares: equal weights; docs/theory/flow-numerics.md).")
           .default_to("least_squares"),
-      one_of("limiter", {"venkatakrishnan", "barth_jespersen", "none"}, "Slope limiter.")
+      one_of("limiter", names(flow::all_limiter_kinds, flow::limiter_kind_name),
+             "Slope limiter.")
           .default_to("venkatakrishnan"),
       floating("venkat_k", "", "Venkatakrishnan's constant K (eps^2 = (K h)^3).").at_least(0.0)
           .default_to(5.0),
@@ -320,17 +338,19 @@ schema::Key make_case_schema() {
           .default_to(5.0),
       integer("cfl_ramp_iterations", "", "Iterations over which the CFL number grows "
               "geometrically from cfl_start to cfl.").at_least(0).default_to(std::int64_t{50}),
-      one_of("implicit", {"lusgs", "sgs", "line_sgs"}, "Pseudo-time solver: matrix-free LU-SGS, "
-             "symmetric Gauss-Seidel with flux Jacobians, or its line-implicit form along the "
-             "lines of strong coupling from the no-slip walls (docs/theory/flow-solver.md).")
+      one_of("implicit", names(flow::all_implicit_schemes, flow::implicit_scheme_name),
+             "Pseudo-time solver: matrix-free LU-SGS, symmetric Gauss-Seidel with flux Jacobians, "
+             "or its line-implicit form along the lines of strong coupling from the no-slip walls "
+             "(docs/theory/flow-solver.md).")
           .default_to("lusgs"),
-      one_of("symmetry", {"weak", "strong"}, "Symmetry planes: the weak (flux) condition only, "
-             "or also strongly, the normal momentum removed at their vertices after every "
+      one_of("symmetry", names(imposition_names), "Symmetry planes: the weak (flux) condition "
+             "only, or also strongly, the normal momentum removed at their vertices after every "
              "update (needed by SGS at large CFL on quasi-2-D grids, docs/theory/flow-solver.md)."
              ).default_to("weak"),
-      one_of("slip_wall", {"weak", "strong"}, "Slip walls: the weak (pressure flux) condition "
-             "only, or also strongly, the normal momentum relative to the wall removed at their "
-             "vertices after every update (docs/theory/flow-solver.md).").default_to("weak"),
+      one_of("slip_wall", names(imposition_names), "Slip walls: the weak (pressure flux) "
+             "condition only, or also strongly, the normal momentum relative to the wall removed "
+             "at their vertices after every update (docs/theory/flow-solver.md).")
+          .default_to("weak"),
       boolean("quasi_2d", "One layer of cells between two symmetry planes (symmetry = "
               "\"strong\"): each vertex and its partner across the span carry the mean of "
               "their residuals and states, so the planes stay equal (docs/theory/flow-solver.md)."
@@ -351,7 +371,7 @@ schema::Key make_case_schema() {
                "residual has dropped this many orders (steady runs and the initial steady "
                "solve of an unsteady one; 0: never), so that the limiter's switching cannot "
                "stall the convergence.").at_least(0.0).default_to(0.0),
-      one_of("initial", {"freestream", "steady"}, "Initial state of an unsteady run: the free "
+      one_of("initial", names(initial_state_names), "Initial state of an unsteady run: the free "
              "stream everywhere, or the steady flow on the grid at t = 0 (solved first, with "
              "cfl_start, cfl and cfl_ramp_iterations).").default_to("freestream")
           .when("mode", {"unsteady"}),
@@ -368,8 +388,7 @@ schema::Key make_case_schema() {
       table_array("boundary", "Boundary condition of each marker of the grid; every marker "
                   "must be listed.", {
         string("marker", "Marker name (a physical surface of the grid).").not_empty().required(),
-        one_of("kind", {"farfield", "pressure_outlet", "slip_wall", "no_slip_wall",
-                        "symmetry"},
+        one_of("kind", boundary_kind_names(),
                "Characteristic far field; pressure outlet at a static pressure (`pressure_pa`, "
                "the free stream's by default; everything else from the interior: an outflow "
                "plane that a boundary layer or wake crosses); slip wall; adiabatic no-slip wall moving with its grid (viscous "

@@ -38,6 +38,28 @@ inline constexpr std::array<NamedValue<mesh::MotionKind>, 4> motion_kind_names{{
     {"deform", mesh::MotionKind::deform},
 }};
 
+inline constexpr std::array<NamedValue<FlowMode>, 2> flow_mode_names{{
+    {"steady", FlowMode::steady},
+    {"unsteady", FlowMode::unsteady},
+}};
+
+/// [flow] time_scheme: the physical time schemes of unsteady flow.
+inline constexpr std::array<NamedValue<flow::TimeScheme>, 2> time_scheme_names{{
+    {"bdf2", flow::TimeScheme::bdf2},
+    {"bdf1", flow::TimeScheme::bdf1},
+}};
+
+inline constexpr std::array<NamedValue<InitialState>, 2> initial_state_names{{
+    {"freestream", InitialState::freestream},
+    {"steady", InitialState::steady},
+}};
+
+/// [flow] symmetry and slip_wall: the weak (flux) condition only, or also imposed strongly.
+inline constexpr std::array<NamedValue<bool>, 2> imposition_names{{
+    {"weak", false},
+    {"strong", true},
+}};
+
 /// The root table of a case file.
 const schema::Key& case_schema();
 

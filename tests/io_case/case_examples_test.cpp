@@ -60,8 +60,8 @@ TEST(CaseFileExamples, TmrCasesParse) {
   const Case sst = load_case(source_dir + "/cases/tmr-flat-plate/case-sst.toml");
   ASSERT_TRUE(sa.flow.has_value());
   ASSERT_TRUE(sst.flow.has_value());
-  EXPECT_EQ(sa.flow->model, "sa");
-  EXPECT_EQ(sst.flow->model, "sst");
+  EXPECT_EQ(sa.flow->model, flow::FlowModel::sa);
+  EXPECT_EQ(sst.flow->model, flow::FlowModel::sst);
   EXPECT_DOUBLE_EQ(sst.flow->turbulence_intensity, 3.873e-4);
   EXPECT_DOUBLE_EQ(sst.flow->eddy_viscosity_ratio, 0.009);
   EXPECT_EQ(sst.flow->mach, sa.flow->mach);
@@ -79,7 +79,7 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_FALSE(hex.flow->roe_low_mach_fix);
   const Case hex0 = load_case(source_dir + "/cases/tmr-naca0012/case-hex-alpha0.toml");
   EXPECT_TRUE(hex0.grids[0].mesh.airfoil.hexahedra);
-  EXPECT_EQ(hex0.flow->implicit, "line_sgs");
+  EXPECT_EQ(hex0.flow->implicit, flow::ImplicitScheme::line_sgs);
   EXPECT_TRUE(hex0.flow->line_interior);
   EXPECT_EQ(hex0.flow->sideslip_deg, 0.0);
   // The scale-free limiter threshold, never frozen (docs/validation/tmr-naca0012.md).
@@ -88,7 +88,7 @@ TEST(CaseFileExamples, TmrCasesParse) {
   EXPECT_EQ(hex0.flow->limiter_freeze_orders, 0.0);
   // SST at alpha 0: the same case with the TMR's SST free stream.
   const Case sst0 = load_case(source_dir + "/cases/tmr-naca0012/case-hex-alpha0-sst.toml");
-  EXPECT_EQ(sst0.flow->model, "sst");
+  EXPECT_EQ(sst0.flow->model, flow::FlowModel::sst);
   EXPECT_DOUBLE_EQ(sst0.flow->turbulence_intensity, 5.164e-4);
   EXPECT_DOUBLE_EQ(sst0.flow->eddy_viscosity_ratio, 0.009);
   EXPECT_EQ(sst0.flow->implicit, hex0.flow->implicit);
@@ -102,9 +102,9 @@ TEST(CaseFileExamples, RansWingParses) {
   const Case euler = load_case(source_dir + "/cases/agard445-wing-steady/case.toml");
   const Case sa = load_case(source_dir + "/cases/agard445-wing-steady/case-sa.toml");
   ASSERT_TRUE(sa.flow.has_value());
-  EXPECT_EQ(sa.flow->model, "sa");
-  EXPECT_EQ(sa.flow->implicit, "line_sgs");
-  EXPECT_EQ(sa.flow->gradient, "green_gauss");
+  EXPECT_EQ(sa.flow->model, flow::FlowModel::sa);
+  EXPECT_EQ(sa.flow->implicit, flow::ImplicitScheme::line_sgs);
+  EXPECT_EQ(sa.flow->gradient.kind, flow::GradientKind::green_gauss);
   EXPECT_DOUBLE_EQ(sa.flow->venkat_range_fraction, 0.05);
   EXPECT_DOUBLE_EQ(euler.flow->venkat_range_fraction, 1e-3);
   EXPECT_DOUBLE_EQ(sa.flow->reynolds_number, 1.58e6);

@@ -59,23 +59,23 @@ reynolds_number = 1.0e5
 reynolds_length_m = 2.0)"),
                             "dir/ok.toml");
   const FlowSpec& f = *c.flow;
-  EXPECT_EQ(f.model, "laminar");
-  EXPECT_EQ(f.viscosity_law, "constant");
+  EXPECT_EQ(f.model, flow::FlowModel::laminar);
+  EXPECT_EQ(f.viscosity_law, flow::ViscosityLaw::constant);
   EXPECT_EQ(f.viscosity_pa_s, 2.0e-3);
   EXPECT_EQ(f.prandtl, 0.71);
   EXPECT_EQ(f.reynolds_number, 1.0e5);
   EXPECT_EQ(f.reynolds_length_m, 2.0);
-  EXPECT_EQ(f.boundary.front().kind, "no_slip_wall");
+  EXPECT_EQ(f.boundary.front().kind, flow::BoundaryKind::no_slip_wall);
 }
 
 TEST(CaseFlowViscous, DefaultsAreEulerAndAirAtTheGivenPressure) {
   const Case c = parse_case(flow_case("", "slip_wall"), "dir/ok.toml");
   const FlowSpec& f = *c.flow;
-  EXPECT_EQ(f.model, "euler");
+  EXPECT_EQ(f.model, flow::FlowModel::euler);
   EXPECT_EQ(f.reynolds_number, 0.0);
   EXPECT_EQ(f.pressure_pa, 101325.0);
   const Case l = parse_case(flow_case(R"(model = "laminar")"), "dir/ok.toml");
-  EXPECT_EQ(l.flow->viscosity_law, "sutherland");
+  EXPECT_EQ(l.flow->viscosity_law, flow::ViscosityLaw::sutherland);
   EXPECT_EQ(l.flow->viscosity_pa_s, 1.716e-5);
   EXPECT_EQ(l.flow->prandtl, 0.72);
 }
@@ -83,7 +83,7 @@ TEST(CaseFlowViscous, DefaultsAreEulerAndAirAtTheGivenPressure) {
 TEST(CaseFlowViscous, AnOutletPressureIsReadForAPressureOutletOnly) {
   const Case c =
       parse_case(flow_case("", "pressure_outlet") + "pressure_pa = 9.0e4\n", "dir/ok.toml");
-  EXPECT_EQ(c.flow->boundary.front().kind, "pressure_outlet");
+  EXPECT_EQ(c.flow->boundary.front().kind, flow::BoundaryKind::pressure_outlet);
   EXPECT_EQ(c.flow->boundary.front().pressure_pa, 9.0e4);
   EXPECT_EQ(parse_case(flow_case("", "pressure_outlet"), "dir/ok.toml")
                 .flow->boundary.front()
@@ -116,7 +116,7 @@ TEST(CaseFlowViscous, TurbulenceModelNeedsANoSlipWall) {
 prandtl_turbulent = 0.85
 turbulence_sweeps = 2)"),
                             "dir/ok.toml");
-  EXPECT_EQ(c.flow->model, "sa_neg");
+  EXPECT_EQ(c.flow->model, flow::FlowModel::sa_neg);
   EXPECT_EQ(c.flow->prandtl_turbulent, 0.85);
   EXPECT_EQ(c.flow->turbulence_sweeps, 2);
   expect_contains(error_of(flow_case(R"(model = "sa")", "slip_wall")),
@@ -134,7 +134,7 @@ prandtl_turbulent = 0.9)")),
 
 TEST(CaseFlowViscous, SstKeysAndTheirErrors) {
   const Case d = parse_case(flow_case(R"(model = "sst")"), "dir/ok.toml");
-  EXPECT_EQ(d.flow->model, "sst");
+  EXPECT_EQ(d.flow->model, flow::FlowModel::sst);
   EXPECT_EQ(d.flow->turbulence_intensity, 0.001);
   EXPECT_EQ(d.flow->eddy_viscosity_ratio, 0.01);
   const Case c = parse_case(flow_case(R"(model = "sst"
