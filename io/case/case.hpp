@@ -88,7 +88,7 @@ struct RigidSpec {
   Vec3 angular_velocity_rad_per_s;
   Vec3 euler_angles_deg;
   double gravity_m_per_s2 = 9.80665;
-  bool write_surface = false;  ///< write the reference store's surface moving with the body
+  bool write_surface = false;         ///< write the reference store's surface moving with the body
   std::string wall_marker = "store";  ///< with a flow: the body's wall marker
 };
 
