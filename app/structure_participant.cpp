@@ -121,8 +121,14 @@ class StructureParticipant final : public Participant {
   void add_stages(graph::PhysicalStepGraph& step) override {
     // In vacuum no aerodynamic force (Q = 0) after release; with a flow, Q^n of the loads of
     // t^n (SILMS extrapolates it to the step's middle with Q^(n-1)).
-    if (!spec_.hold)
-      step.add(graph::Phase::advance, "structure (SILMS)", [this] { integrator_.step(force_); });
+    // The structure's steps of the physical step: a sub-cycle node firing its SILMS step
+    // `substeps_` times (1 in the fully coupled schedule, where the structure's step is the
+    // flow's; the MTS schedule's ROM/CSD sub-cycle is this node with n = CFD step / ts).
+    if (!spec_.hold) {
+      substep_.add("structure (SILMS)", [this] { integrator_.step(force_); });
+      step.add_repeat(graph::Phase::advance, "structure sub-cycle", substep_,
+                      [this](std::int64_t k) { return k >= substeps_; });
+    }
     if (flow_)
       step.add(graph::Phase::loads, "generalized_forces",
                [this] { force_ = generalized_forces(); });
@@ -204,6 +210,8 @@ class StructureParticipant final : public Participant {
   io::PvdSeries pvd_;
   std::vector<Vec3> x0_;
   Eigen::VectorXd force_;  ///< Q at the current time (zero in vacuum)
+  graph::StageGraph substep_{"structure_step"};
+  std::int64_t substeps_ = 1;  ///< structure steps per physical step
 };
 
 }  // namespace
