@@ -135,6 +135,12 @@ class FlowRun final : public FlowParticipant {
     geometry_.vertex_velocity = s.vertex_velocity;
   }
   void initial_steady_state();
+  /// The wall loads of the current state: a viscous model's friction from the gradients of that
+  /// state (refresh_viscous), not those of the last iteration's start.
+  flow::Coefficients step_loads() {
+    if (solver_.viscous()) solver_.refresh_viscous();
+    return wall_coefficients(spec_, g_, geometry_, solver_, inf_);
+  }
   /// The GCL of the deforming face speeds: that of the physical time scheme.
   motion::GclScheme gcl() const {
     return solver_.options().time == flow::TimeScheme::bdf1 ? motion::GclScheme::bdf1
@@ -208,7 +214,7 @@ void FlowRun::start() {
       "inner iterations or {} orders per step",
       g_.grid.name, geometry_.vertex_count(), c_.steps, c_.step_s, io::to_string(spec_.time_scheme),
       moving_->moving() ? "moving" : "fixed", spec_.inner_iterations, spec_.inner_orders);
-  coefficients_ = wall_coefficients(spec_, g_, geometry_, solver_, inf_);
+  coefficients_ = step_loads();
 }
 
 void FlowRun::add_stages(graph::PhysicalStepGraph& step) {
@@ -244,7 +250,7 @@ void FlowRun::add_stages(graph::PhysicalStepGraph& step) {
     inner_drop_ = loop_.drop();
     if (!loop_.converged()) ++unconverged_;
     total_inner_ += inner_;
-    coefficients_ = wall_coefficients(spec_, g_, geometry_, solver_, inf_);
+    coefficients_ = step_loads();
   });
 }
 
