@@ -7,9 +7,9 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target bench_mesh bench_structure bench_rigid bench_rom bench_flow \
-  bench_wall_distance
+  bench_wall_distance bench_graph
 mkdir -p bench/results
-for b in mesh structure rigid rom flow wall_distance; do
+for b in mesh structure rigid rom flow wall_distance graph; do
   ./build/release/bench/bench_$b --benchmark_out=bench/results/$b.json \
     --benchmark_out_format=json --benchmark_repetitions=3 \
     --benchmark_report_aggregates_only=true "$@"
