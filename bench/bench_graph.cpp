@@ -8,6 +8,9 @@
 //   BM_SecondCore/{copies}       one vs two compute-bound loops at once (machine_probe.hpp)
 //   BM_StepGraph/{k}/{threads}   one physical step through the graph, 1 or 2 threads
 //                                (tbb::global_control); checks the stage counts afterwards
+//   BM_PhysicalStep/{k}/{threads} the same empty participants added to the phases of the run's
+//                                graph::PhysicalStepGraph (begin -> advance: sub-cycle and rigid
+//                                body -> motion -> geometry -> flow -> loads -> record)
 //   BM_SerialLoop/{k}            the same bodies called in order by plain loops
 // Counters: us_per_step; us_per_iteration (the step's time over k); ns_per_stage (over the
 // 32 k + 19 stage calls of a step). The cost of one more pseudo-time iteration is the slope
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "bench/machine_probe.hpp"
+#include "graph/physical_step_graph.hpp"
 #include "graph/stage_graph.hpp"
 
 namespace {
@@ -143,6 +147,58 @@ void BM_StepGraph(benchmark::State& state) {
   state.SetLabel(std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
 }
 BENCHMARK(BM_StepGraph)
+    ->ArgNames({"k", "threads"})
+    ->ArgsProduct({{1, 10, 40}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+/// The same participants through the run's PhysicalStepGraph (its phases and named edges).
+struct PhysicalStep {
+  StageGraph pseudo{"pseudo_time"}, structure{"structure"};
+  graph::PhysicalStepGraph step;
+  graph::PhysicalStepGraph::Handle pseudo_node = 0, structure_node = 0;
+
+  PhysicalStep(const Bodies& b, std::int64_t k) {
+    using graph::Phase;
+    for (std::size_t g = 0; g < grids.size(); ++g) {
+      const std::string p = std::string(grids[g]) + ".";
+      StageGraph::StageId last = pseudo.add(p + pseudo_stages[0], b.pseudo[16 * g]);
+      for (std::size_t s = 1; s < pseudo_stages.size(); ++s)
+        last = pseudo.add(p + pseudo_stages[s], b.pseudo[16 * g + s], {last});
+    }
+    structure.add("silms", b.silms);
+    structure_node = step.add_repeat(Phase::advance, "structure sub-cycle", structure,
+                                     [](std::int64_t n) { return n >= sub_cycles; });
+    step.add(Phase::advance, "rigid_body", b.rigid_body);
+    step.add(Phase::motion, "grid_motion wing", b.motion[0]);
+    step.add(Phase::motion, "grid_motion store", b.motion[1]);
+    step.add(Phase::geometry, "geometry_changed", b.geometry_changed);
+    pseudo_node =
+        step.add_repeat(Phase::flow, "pseudo_time", pseudo, [k](std::int64_t n) { return n >= k; });
+    step.add(Phase::loads, "loads", b.loads);
+    for (std::size_t r = 0; r < recorders.size(); ++r)
+      step.add(Phase::record, recorders[r], b.recorders[r]);
+  }
+};
+
+void BM_PhysicalStep(benchmark::State& state) {
+  const std::int64_t k = state.range(0);
+  const auto threads = static_cast<std::size_t>(state.range(1));
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const Bodies bodies;
+  PhysicalStep g(bodies, k);
+  g.step.run();  // warm up, and the graph is built
+  for (auto _ : state) g.step.run();
+  const auto steps = static_cast<std::int64_t>(state.iterations()) + 1;
+  bool counts_right = g.step.repeat_count(g.pseudo_node) == k &&
+                      g.step.repeat_count(g.structure_node) == sub_cycles;
+  for (const graph::StageTiming& t : g.pseudo.timings()) counts_right &= t.calls == k * steps;
+  for (const graph::StageTiming& t : g.step.stages().timings()) counts_right &= t.calls == steps;
+  if (!counts_right) state.SkipWithError("wrong stage counts");
+  set_counters(state, k);
+  state.SetLabel(std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+}
+BENCHMARK(BM_PhysicalStep)
     ->ArgNames({"k", "threads"})
     ->ArgsProduct({{1, 10, 40}, {1, 2}})
     ->Unit(benchmark::kMicrosecond)
