@@ -4,3 +4,6 @@ target_compile_definitions(test_app PRIVATE MTSFLOW_EXE="$<TARGET_FILE:mtsflow>"
 add_dependencies(test_app mtsflow)
 find_package(VTK 9 REQUIRED COMPONENTS IOXML)
 target_link_libraries(test_app PRIVATE VTK::IOXML)
+
+# The participants of a run built in-process, as `mtsflow run` builds them.
+mtsflow_add_test(test_app_core SOURCES test_coupling_participants.cpp LIBS mtsflow_app_core)
