@@ -59,6 +59,11 @@ Participants make_participants(const io::Case& c, std::vector<PreparedGrid>& gri
                        ": a steady [flow] runs on fixed grids, without [structure] or [rigid] "
                        "(the static aeroelastic solve is not available yet); use mode = "
                        "\"unsteady\" to couple them");
+    if (c.structure && c.rigid)
+      throw InputError(c.file.string() +
+                       ": [flow] with both [structure] and [rigid] needs a grid for each (the "
+                       "wing's deforming background and the store's moving near-body grid), which "
+                       "overset assembly will join; it is not available yet");
     if (grids.size() > 1)
       spdlog::warn("[flow]: solving on grid '{}' only (overset assembly is not available yet)",
                    grids.front().grid.name);

@@ -3,19 +3,27 @@
 
 #include "io/geometry/shapes.hpp"
 
+#include "engine/structure/agard445.hpp"
+
 namespace mtsflow::geometry {
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
+/// The wing's planform (root leading edge at the origin) in the engine's one definition of a
+/// straight-tapered planform.
+structure::TrapezoidalPlanform planform_of(const WingSpec& wing) {
+  return {0.0, wing.root_chord_m, wing.tip_leading_edge_x_m, wing.tip_chord_m, wing.semi_span_m};
+}
+
 }  // namespace
 
 double wing_leading_edge_x_m(const WingSpec& wing, double y_m) {
-  return wing.tip_leading_edge_x_m * y_m / wing.semi_span_m;
+  return planform_of(wing).leading_edge_x_m(y_m);
 }
 
 double wing_chord_m(const WingSpec& wing, double y_m) {
-  return wing.root_chord_m + (wing.tip_chord_m - wing.root_chord_m) * y_m / wing.semi_span_m;
+  return planform_of(wing).chord_m(y_m);
 }
 
 double wing_planform_area_m2(const WingSpec& wing) {

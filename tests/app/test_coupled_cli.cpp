@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -164,6 +165,24 @@ TEST(CoupledCli, TheFlowsWorkOnTheStructureIsTheStructuresEnergyChange) {
     EXPECT_NEAR(e[n + 1] - e[n], work, 1e-9 * e.front()) << "step " << n + 1;
   }
   EXPECT_GT(largest, 1e-6 * e.front()) << "no exchange to measure";
+}
+
+TEST(CoupledCli, RunsThatCannotBeCoupledYetAreRefusedSayingWhy) {
+  // A steady flow with a structure (the static aeroelastic solve comes later), and the flow on
+  // one grid with both a structure and a rigid body (each needs its own grid: overset).
+  std::string steady = flow_case("steady", 1) + structure_table("");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"mode = \"unsteady\"", "mode = \"steady\""},
+        {"inner_iterations = 6\ninner_orders = 6.0", "max_iterations = 5"}})
+    steady.replace(steady.find(from), from.size(), to);
+  const auto s = run(scratch("coupled_steady"), steady);
+  EXPECT_EQ(s.code, 1) << s.output;
+  EXPECT_NE(s.output.find("a steady [flow] runs on fixed grids"), std::string::npos) << s.output;
+  const auto b = run(scratch("coupled_both"), flow_case("both", 1) + structure_table("") +
+                                                  "[rigid]\nwall_marker = \"zmin\"\n");
+  EXPECT_EQ(b.code, 1) << b.output;
+  EXPECT_NE(b.output.find("both [structure] and [rigid] needs a grid for each"), std::string::npos)
+      << b.output;
 }
 
 }  // namespace
