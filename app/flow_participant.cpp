@@ -283,7 +283,16 @@ void FlowRun::finish() {
       c_.name, g_.grid.name, geometry_.vertex_count(), c_.steps, c_.step_s,
       static_cast<double>(total_inner_) / static_cast<double>(c_.steps), unconverged_,
       spec_.inner_orders, k.lift, k.drag, k.pitch);
-  outputs_->write_report(report);
+  std::string deformed;
+  if (moving_->deforming()) {
+    const coupling::DeformedQuality& q = moving_->deformed_quality();
+    deformed = fmt::format(
+        "grid '{}' deformed: worst cell skewness {:.4f} at t = {:.6g} s ({:.4f} at t = 0), "
+        "smallest cell volume {:.4e} m^3\n",
+        g_.grid.name, q.worst_max_skewness, q.worst_time_s, q.initial_max_skewness,
+        q.min_volume_m3);
+  }
+  outputs_->write_report(report + deformed);
 }
 
 }  // namespace

@@ -19,6 +19,14 @@
 
 namespace mtsflow::coupling {
 
+/// The cell quality of a deforming grid over a run: the worst seen at any step.
+struct DeformedQuality {
+  double initial_max_skewness = 0.0;  ///< at t = 0
+  double worst_max_skewness = 0.0;    ///< the largest skewness of any cell at any step
+  double worst_time_s = 0.0;          ///< when it was reached
+  double min_volume_m3 = 0.0;         ///< the smallest cell volume at any step
+};
+
 /// The ALE face speeds of a grid (empty vectors: not computed).
 struct FaceSpeeds {
   std::vector<double> edge;                   ///< s of each edge's dual face
@@ -41,8 +49,12 @@ class MovingGrid {
   /// The grid at rest in its position at t = 0: a deforming grid keeps its points and gets zero
   /// face speeds; a rigid one is placed at t = 0 with the face speeds of its velocity there.
   void start();
-  /// Moves to t^(n+1) = time_s after a step of step_s: points, dual metrics, face speeds.
+  /// Moves to t^(n+1) = time_s after a step of step_s: points, dual metrics, face speeds. A
+  /// deforming grid's cells are checked after each move: RunError naming the grid, the time and
+  /// the inverted cells (ids and centroids) when a cell folds.
   void move_to(double time_s, double step_s);
+  /// A deforming grid's cell quality over the steps so far (zeros for a rigid or fixed grid).
+  const DeformedQuality& deformed_quality() const { return quality_; }
 
   const mesh::ComponentGrid& grid() const { return grid_; }
   const mesh::MedianDual& dual() const { return dual_; }
@@ -52,6 +64,8 @@ class MovingGrid {
 
  private:
   void rebuild_dual();
+  /// The cells' quality after a move (initial: the grid at t = 0); RunError when one folded.
+  void check_cells(double time_s, bool initial);
 
   mesh::ComponentGrid& grid_;
   mesh::MedianDual& dual_;
@@ -62,6 +76,7 @@ class MovingGrid {
   FaceSpeeds speeds_;
   mesh::SweptVolumes swept_, previous_;
   long deform_steps_ = 0;
+  DeformedQuality quality_;
 };
 
 }  // namespace mtsflow::coupling

@@ -185,4 +185,23 @@ TEST(CoupledCli, RunsThatCannotBeCoupledYetAreRefusedSayingWhy) {
       << b.output;
 }
 
+TEST(CoupledCli, AFoldingCellStopsTheRunNamingItAndTheReportGivesTheWorstQuality) {
+  // A modal velocity that lifts the floor by metres in one step folds the cells above it: the
+  // run stops (exit 2) naming the grid, the time and the cells, and keeps the history so far.
+  const fs::path dir = scratch("coupled_folding");
+  const auto r =
+      run(dir, flow_case("folding", 3) + structure_table("initial_modal_velocity = [500.0]\n"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("grid 'box' deformed at t = 0.001"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inverted cell(s)"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out/history.csv"));
+  // A run whose cells hold: its report gives the worst skewness met and when.
+  const fs::path ok = scratch("coupled_quality");
+  const auto q =
+      run(ok, flow_case("quality", 2) + structure_table("initial_modal_velocity = [5.0]\n"));
+  ASSERT_EQ(q.code, 0) << q.output;
+  const std::string report = slurp(ok / "out/report.txt");
+  EXPECT_NE(report.find("grid 'box' deformed: worst cell skewness"), std::string::npos) << report;
+}
+
 }  // namespace
