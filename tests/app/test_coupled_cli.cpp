@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "coupled_box_case.hpp"
 #include "io/hdf5/history.hpp"
 
 namespace {
@@ -29,53 +30,12 @@ std::string slurp(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// A 0.8 m x 0.8 m x 0.4 m box of mixed elements over the wing's planform, its floor zmin a slip
-/// wall, the rest far field; Mach 0.6 at 15 km, `steps` dual-time steps of 1 ms from the free
-/// stream with 6 inner iterations.
 std::string flow_case(const std::string& name, int steps) {
-  return "[case]\nname = \"" + name +
-         "\"\n[time]\nstep_s = 0.001\nsteps = " + std::to_string(steps) + R"(
-[output]
-write_every_steps = 2
-[[grid]]
-name = "box"
-[grid.mesh]
-source = "structured_box"
-element = "mixed"
-min_m = [0.0, 0.0, 0.0]
-max_m = [0.8, 0.8, 0.4]
-cells = [6, 6, 3]
-perturbation = 0.1
-[flow]
-mode = "unsteady"
-mach = 0.6
-angle_of_attack_deg = 3.0
-pressure_pa = 12111.8
-temperature_K = 216.65
-inner_iterations = 6
-inner_orders = 6.0
-second_order = true
-reference_area_m2 = 0.64
-[[flow.boundary]]
-marker = "zmin"
-kind = "slip_wall"
-)" + [] {
-           std::string b;
-           for (const char* m : {"xmin", "xmax", "ymin", "ymax", "zmax"})
-             b += "[[flow.boundary]]\nmarker = \"" + std::string(m) + "\"\nkind = \"farfield\"\n";
-           return b;
-         }();
+  return mtsflow::test::coupled_box_case(name, steps);
 }
 
-/// The [structure] table: the wing's 4 modes on the floor; `extra` lines follow.
 std::string structure_table(const std::string& extra) {
-  const fs::path modes = fs::path(MTSFLOW_SOURCE_DIR) / "data/agard445/modes_121node_dz.csv";
-  return "[structure]\nmodes_file = \"" + modes.string() + R"("
-mode_count = 4
-generalized_stiffness = [3695.0, 58114.0, 90645.0, 441536.0]
-wall_marker = "zmin"
-deformation_radius_m = 0.3
-)" + extra;
+  return mtsflow::test::floor_structure_table(extra);
 }
 
 mtsflow::test::Result run(const fs::path& dir, const std::string& text,

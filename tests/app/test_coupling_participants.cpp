@@ -12,6 +12,7 @@
 #include "app/flow_participant.hpp"
 #include "app/grids.hpp"
 #include "app/structure_participant.hpp"
+#include "coupled_box_case.hpp"
 #include "engine/flow/gas.hpp"
 #include "engine/structure/surface_modes.hpp"
 #include "io/case/case.hpp"
@@ -23,43 +24,10 @@ namespace fs = std::filesystem;
 using namespace mtsflow;
 
 std::string case_text() {
-  const fs::path modes = fs::path(MTSFLOW_SOURCE_DIR) / "data/agard445/modes_121node_dz.csv";
-  std::string text = R"([case]
-name = "participants"
-[time]
-step_s = 0.001
-steps = 1
-[[grid]]
-name = "box"
-[grid.mesh]
-source = "structured_box"
-element = "mixed"
-min_m = [0.0, 0.0, 0.0]
-max_m = [0.8, 0.8, 0.4]
-cells = [6, 6, 3]
-perturbation = 0.1
-[flow]
-mode = "unsteady"
-mach = 0.6
-angle_of_attack_deg = 3.0
-pressure_pa = 12111.8
-temperature_K = 216.65
-initial = "steady"
-initial_iterations = 40
-initial_orders = 8.0
-second_order = true
-[[flow.boundary]]
-marker = "zmin"
-kind = "slip_wall"
-)";
-  for (const char* m : {"xmin", "xmax", "ymin", "ymax", "zmax"})
-    text += "[[flow.boundary]]\nmarker = \"" + std::string(m) + "\"\nkind = \"farfield\"\n";
-  return text + "[structure]\nmodes_file = \"" + modes.string() + R"("
-mode_count = 4
-generalized_stiffness = [3695.0, 58114.0, 90645.0, 441536.0]
-wall_marker = "zmin"
-deformation_radius_m = 0.3
-)";
+  return test::coupled_box_case("participants", 1,
+                                "initial = \"steady\"\ninitial_iterations = 40\n"
+                                "initial_orders = 8.0\n") +
+         test::floor_structure_table("");
 }
 
 TEST(CouplingParticipants, TheStructuresGeneralizedForcesArePhiTransposeFOfTheWallPressure) {
