@@ -1,6 +1,6 @@
 #pragma once
 // The pseudo-time iteration of the flow solver as a oneTBB flow graph, built once and replayed
-// every iteration (architecture pattern 7): per component grid a chain of timed stages
+// every iteration (docs/architecture.md): per component grid a chain of timed stages
 //   gradients -> limiters -> edge_fluxes -> boundary_fluxes -> viscous_fluxes -> unsteady_source ->
 //   volume_sources -> strong_conditions -> residual_norm ->
 //   time_step -> sweep_forward -> sweep_backward -> update -> primitives ->

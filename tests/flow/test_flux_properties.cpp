@@ -1,4 +1,4 @@
-// Properties every inviscid flux scheme must have (architecture pattern 9), run on each scheme
+// Properties every inviscid flux scheme must have, run on each scheme
 // through the with_flux factory: consistency F(W, W) = F(W), conservation
 // F(L, R, n, s) = -F(R, L, -n, -s), rotational invariance, pure upwinding at supersonic relative
 // normal Mach, and the face-speed term of a uniform flow seen from a moving grid.
