@@ -11,25 +11,12 @@
 #include <vector>
 
 #include "graph/physical_step_graph.hpp"
+#include "stage_sequence.hpp"
 
 namespace mtsflow::graph {
 namespace {
 
-struct Order {
-  std::mutex mutex;
-  std::vector<std::string> names;
-  StageGraph::Body record(std::string name) {
-    return [this, name = std::move(name)] {
-      const std::lock_guard lock(mutex);
-      names.push_back(name);
-    };
-  }
-  std::ptrdiff_t at(const std::string& name) const {
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name) return static_cast<std::ptrdiff_t>(k);
-    return -1;
-  }
-};
+using Order = test::Sequence;
 
 TEST(PhysicalStepGraph, PhasesRunInOrderWhateverOrderTheStagesWereAddedIn) {
   for (int threads : {1, 2}) {

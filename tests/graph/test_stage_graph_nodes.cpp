@@ -12,27 +12,12 @@
 #include <vector>
 
 #include "graph/stage_graph.hpp"
+#include "stage_sequence.hpp"
 
 namespace mtsflow::graph {
 namespace {
 
-/// Names of stages in the order they ran (stages may run on any thread).
-struct Sequence {
-  std::mutex mutex;
-  std::vector<std::string> names;
-  StageGraph::Body record(std::string name) {
-    return [this, name = std::move(name)] {
-      const std::lock_guard lock(mutex);
-      names.push_back(name);
-    };
-  }
-  std::ptrdiff_t at(const std::string& name, int occurrence = 0) const {
-    int seen = 0;
-    for (std::size_t k = 0; k < names.size(); ++k)
-      if (names[k] == name && seen++ == occurrence) return static_cast<std::ptrdiff_t>(k);
-    return -1;
-  }
-};
+using test::Sequence;
 
 TEST(StageGraphNodes, NestedGraphRunsBetweenTheOuterStagesAroundIt) {
   Sequence seq;
